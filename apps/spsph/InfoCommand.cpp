@@ -1,0 +1,43 @@
+#include "InfoCommand.hpp"
+
+#include <spsph/core/BuildInfo.hpp>
+
+#include <string>
+
+namespace spsph::app {
+
+namespace {
+std::string join(const std::vector<std::string>& items, const char* sep) {
+  std::string s;
+  for (std::size_t i = 0; i < items.size(); ++i) s += (i ? sep : "") + items[i];
+  return s;
+}
+}  // namespace
+
+int run_info(const InfoOptions& options, std::ostream& out) {
+  const BuildInfo info = build_info();
+  const int concurrency = default_concurrency();
+  if (options.json) {
+    out << "{\n"
+        << "  \"spsph_version\": \"" << info.spsph_version << "\",\n"
+        << "  \"build_type\": \"" << info.build_type << "\",\n"
+        << "  \"compiler\": \"" << info.compiler << "\",\n"
+        << "  \"kokkos_version\": \"" << info.kokkos_version << "\",\n"
+        << "  \"kokkos_backends\": [\"" << join(info.kokkos_backends, "\", \"") << "\"],\n"
+        << "  \"backend\": \"" << info.default_backend << "\",\n"
+        << "  \"concurrency\": " << concurrency << ",\n"
+        << "  \"eigen_version\": \"" << info.eigen_version << "\",\n"
+        << "  \"hdf5_version\": \"" << info.hdf5_version << "\"\n"
+        << "}\n";
+    return 0;
+  }
+  out << "spsph " << info.spsph_version << " (" << info.build_type << ", " << info.compiler << ")\n"
+      << "  Kokkos          " << info.kokkos_version << "\n"
+      << "  Kokkos backends " << join(info.kokkos_backends, ", ") << "\n"
+      << "  running on      " << info.default_backend << ", concurrency " << concurrency << "\n"
+      << "  Eigen           " << info.eigen_version << "\n"
+      << "  HDF5            " << info.hdf5_version << "\n";
+  return 0;
+}
+
+}  // namespace spsph::app

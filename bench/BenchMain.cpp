@@ -1,0 +1,21 @@
+// Google Benchmark entry point with Kokkos initialised around the run; the build's configuration
+// is recorded in the benchmark context (shown in the header and in --benchmark_format=json).
+#include <spsph/core/BuildInfo.hpp>
+
+#include <benchmark/benchmark.h>
+#include <Kokkos_Core.hpp>
+
+int main(int argc, char* argv[]) {
+  Kokkos::ScopeGuard kokkos(argc, argv);
+  const auto info = spsph::build_info();
+  benchmark::AddCustomContext("spsph_version", info.spsph_version);
+  benchmark::AddCustomContext("spsph_build_type", info.build_type);
+  benchmark::AddCustomContext("kokkos_version", info.kokkos_version);
+  benchmark::AddCustomContext("backend", info.default_backend);
+  benchmark::AddCustomContext("concurrency", std::to_string(spsph::default_concurrency()));
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

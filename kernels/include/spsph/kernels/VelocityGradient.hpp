@@ -1,0 +1,43 @@
+#pragma once
+// Velocity gradient by the difference form of the SPH gradient, Eq. (4.18):
+//
+//   (grad u)_i[a][b] = sum_j (m_j / rho_j) (u_j[a] - u_i[a]) dW_ij/dx_i[b]
+//
+// which vanishes for a uniform field. In Stress-Particle SPH the targets are stress-points (u_i is
+// the velocity interpolated onto them) and the sources are nodes; in Standard SPH both are nodes.
+
+#include <spsph/core/Types.hpp>
+#include <spsph/kernels/NeighbourList.hpp>
+#include <spsph/kernels/ShepardInterpolation.hpp>
+
+namespace spsph {
+
+template <class ExecSpace, int Dim, class MemorySpace, class Kernel>
+void compute_velocity_gradient(const ExecSpace& exec, const NeighbourList<MemorySpace>& list,
+                               const VectorField<Dim, MemorySpace>& target_position,
+                               const nondeduced_t<VectorField<Dim, MemorySpace>>& target_velocity,
+                               const nondeduced_t<VectorField<Dim, MemorySpace>>& source_position,
+                               const nondeduced_t<VectorField<Dim, MemorySpace>>& source_velocity,
+                               const nondeduced_t<ScalarField<MemorySpace>>& source_mass,
+                               const nondeduced_t<ScalarField<MemorySpace>>& source_density, const Kernel& kernel,
+                               const nondeduced_t<TensorField<Dim, MemorySpace>>& velocity_gradient) {
+  Kokkos::parallel_for(
+      "spsph::velocity_gradient", Kokkos::RangePolicy<ExecSpace>(exec, 0, list.num_targets()),
+      KOKKOS_LAMBDA(const int i) {
+        Real grad[Dim][Dim] = {};
+        for (int k = list.begin(i); k < list.end(i); ++k) {
+          const int j = list.neighbour(k);
+          const auto pair = pair_geometry<Dim>(target_position, i, source_position, j);
+          const auto dw = kernel.gradient(pair.xij, pair.r);
+          const Real volume = source_mass(j) / source_density(j);
+          for (int a = 0; a < Dim; ++a) {
+            const Real du = volume * (source_velocity(j, a) - target_velocity(i, a));
+            for (int b = 0; b < Dim; ++b) grad[a][b] += du * dw[b];
+          }
+        }
+        for (int a = 0; a < Dim; ++a)
+          for (int b = 0; b < Dim; ++b) velocity_gradient(i, a, b) = grad[a][b];
+      });
+}
+
+}  // namespace spsph

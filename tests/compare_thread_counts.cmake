@@ -1,0 +1,20 @@
+# Runs PROBE with 1 and with 2 OpenMP threads and fails unless both print the same hash (and the
+# second run really had 2 threads). Invoked by ctest: cmake -DPROBE=<exe> -P compare_thread_counts.cmake
+foreach(threads 1 2)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env OMP_NUM_THREADS=${threads} OMP_PROC_BIND=false ${PROBE}
+                  OUTPUT_VARIABLE out_${threads} RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "probe with ${threads} thread(s) failed (${rc}): ${err}")
+  endif()
+  string(REGEX MATCH "hash ([0-9a-f]+)" _ "${out_${threads}}")
+  set(hash_${threads} "${CMAKE_MATCH_1}")
+  string(REGEX MATCH "concurrency ([0-9]+)" _ "${out_${threads}}")
+  set(conc_${threads} "${CMAKE_MATCH_1}")
+  message(STATUS "OMP_NUM_THREADS=${threads}: concurrency ${conc_${threads}}, hash ${hash_${threads}}")
+endforeach()
+if(hash_1 STREQUAL "" OR NOT hash_1 STREQUAL hash_2)
+  message(FATAL_ERROR "results differ between 1 and 2 threads: ${hash_1} vs ${hash_2}")
+endif()
+if(NOT conc_1 EQUAL 1 OR NOT conc_2 EQUAL 2)
+  message(FATAL_ERROR "thread counts not applied: concurrency ${conc_1} and ${conc_2}")
+endif()
