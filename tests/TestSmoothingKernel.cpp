@@ -166,9 +166,9 @@ TEST(KernelType, ParsesCaseFileNames) {
 namespace {
 
 template <class ExecSpace, class Kernel>
-Kokkos::View<Real**, Kokkos::HostSpace> evaluate_on_backend(const Kernel& w, int n) {
+Kokkos::View<Real**, Kokkos::LayoutLeft, Kokkos::HostSpace> evaluate_on_backend(const Kernel& w, int n) {
   using MS = typename ExecSpace::memory_space;
-  Kokkos::View<Real**, MS> out("kernel_values", n, 2);
+  Kokkos::View<Real**, Kokkos::LayoutLeft, MS> out("kernel_values", n, 2);
   const Real dr = w.support_radius() / n;
   Kokkos::parallel_for(
       "evaluate_kernel", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(const int k) {

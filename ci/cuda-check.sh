@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Porting check: builds Kokkos 3.4.1 for CUDA (sm_80) + OpenMP with the project's patches, then
+# configures the cuda preset and compiles every target with nvcc_wrapper. Needs nvcc, not a GPU;
+# nothing is run.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+jobs=${SPSPH_JOBS:-$(nproc)}
+export PATH="/usr/local/cuda/bin:$PATH"
+command -v nvcc > /dev/null || { echo "cuda-check.sh: nvcc not found" >&2; exit 2; }
+
+roots=$(./ci/bootstrap.sh --cuda)
+cuda_root=$(sed -n 's/^KOKKOS_CUDA_ROOT=//p' <<<"$roots")
+
+echo "== configure (cuda, Kokkos at $cuda_root)"
+cmake --preset cuda -DKokkos_ROOT="$cuda_root" -DCMAKE_CXX_COMPILER="$cuda_root/bin/nvcc_wrapper" \
+  > build-cuda.configure.log 2>&1 || { cat build-cuda.configure.log; exit 1; }
+rm -f build-cuda.configure.log
+echo "== build (compile only: no GPU on this machine)"
+cmake --build build/cuda -j "$jobs"
+echo "cuda-check: all targets compiled with $(nvcc --version | tail -n 2 | head -n 1)"
