@@ -1,7 +1,7 @@
 // Throughput of the neighbour machinery on jittered 2D lattices of 1e4, 1e5 and 1e6 particles
 // (h = 1.2 dx, support 2h, about 18 neighbours each):
 //   BM_CellGridBuild      binning only (bounding box, counting sort, per-cell sort)
-//   BM_NeighbourListBuild binning + CSR list: the whole neighbour search of one step
+//   BM_NeighbourListBuild binning + CSR list refill: the whole neighbour search of one step
 //   BM_DensityAndGradient a representative pair loop: density summation + velocity gradient
 // Counters: particles_per_s and pairs_per_s (rates over the benchmark's wall time).
 
@@ -62,13 +62,14 @@ void BM_CellGridBuild(benchmark::State& state) {
 void BM_NeighbourListBuild(benchmark::State& state) {
   const auto nodes = jittered_lattice(state.range(0));
   const spsph::CubicSplineKernel<D> w(h_over_dx * dx);
-  std::size_t pairs = 0;
+  // As in a solver step: rebin, then refill the list kept from the previous step.
+  spsph::NeighbourList<MS> list;
   for (auto _ : state) {
-    auto list = spsph::find_neighbours(Exec(), nodes.position, nodes.position, w.support_radius());
-    pairs = list.num_pairs();
+    const auto grid = spsph::build_cell_grid(Exec(), nodes.position, w.support_radius());
+    spsph::update_neighbour_list(Exec(), list, nodes.position, grid, w.support_radius());
     benchmark::DoNotOptimize(list.neighbours.data());
   }
-  set_counters(state, nodes.size(), pairs);
+  set_counters(state, nodes.size(), list.num_pairs());
 }
 
 void BM_DensityAndGradient(benchmark::State& state) {

@@ -163,6 +163,38 @@ TYPED_TEST(NeighbourListTest, SmallerQueryRadiusThanTheGridWasBuiltFor) {
   EXPECT_THROW(spsph::build_neighbour_list(typename TestFixture::Exec(), x, grid, 0.5), std::invalid_argument);
 }
 
+TYPED_TEST(NeighbourListTest, UpdatingReusesStorageAndStaysExact) {
+  constexpr int Dim = TestFixture::D;
+  using Mem = typename TestFixture::MS;
+  using ExecSpace = typename TestFixture::Exec;
+  auto x = spsph::test::random_points<Dim, Mem>(700, 0.0, 1.0, 17);
+  const Real radius = 0.12;
+  spsph::NeighbourList<Mem> list;
+  auto check = [&]() {
+    const auto grid = spsph::build_cell_grid(ExecSpace(), x, radius);
+    spsph::update_neighbour_list(ExecSpace(), list, x, grid, radius, SelfPairs::Exclude);
+    const auto host = spsph::test::to_host(x);
+    EXPECT_EQ(spsph::test::sorted_neighbours(list), spsph::test::brute_force_neighbours(host, host, Dim, radius, true));
+    EXPECT_GE(list.capacity(), list.num_pairs());
+    return list.num_pairs();
+  };
+  const std::size_t sparse = check();
+  // Compress the set: many more pairs, the storage must grow.
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), x);
+  for (std::size_t i = 0; i < h.extent(0); ++i)
+    for (int d = 0; d < Dim; ++d) h(i, d) *= 0.5;
+  Kokkos::deep_copy(x, h);
+  const std::size_t dense = check();
+  EXPECT_GT(dense, sparse);
+  const std::size_t capacity = list.capacity();
+  // Expand it again: fewer pairs, the storage is kept.
+  for (std::size_t i = 0; i < h.extent(0); ++i)
+    for (int d = 0; d < Dim; ++d) h(i, d) *= 2.0;
+  Kokkos::deep_copy(x, h);
+  EXPECT_EQ(check(), sparse);
+  EXPECT_EQ(list.capacity(), capacity);
+}
+
 TEST(NeighbourList, ExcludingSelfNeedsTheSameSet) {
   spsph::VectorField<2, Kokkos::HostSpace> a("a", 5), b("b", 5);
   const auto grid = spsph::build_cell_grid(Kokkos::DefaultHostExecutionSpace(), b, 1.0);

@@ -56,7 +56,9 @@ struct CellGrid {
   }
 
   /// Calls f(j, x_ij, r2) for every binned particle j with r2 = |x - x_j|^2 < radius2, where
-  /// x_ij = x - x_j. Visits cells in a fixed order (x fastest) and particles by ascending index.
+  /// x_ij = x - x_j. Visits cells in a fixed order (x fastest) and particles by ascending index
+  /// within a cell. Cells adjacent along x are adjacent in `sorted`, so each row of up to three
+  /// cells is one contiguous slice.
   template <class F>
   KOKKOS_INLINE_FUNCTION void for_each_within(const Vec<Dim>& x, Real radius2, F&& f) const {
     Kokkos::Array<int, Dim> lo, hi, c;
@@ -68,9 +70,10 @@ struct CellGrid {
       c[d] = lo[d];
     }
     while (true) {
-      const int flat = flat_index(c);
-      const int end = cell_offsets(flat + 1);
-      for (int k = cell_offsets(flat); k < end; ++k) {
+      c[0] = lo[0];
+      const int row_first = flat_index(c);
+      const int end = cell_offsets(row_first + (hi[0] - lo[0]) + 1);
+      for (int k = cell_offsets(row_first); k < end; ++k) {
         const int j = sorted(k);
         Vec<Dim> xij;
         Real r2 = 0;
@@ -80,13 +83,13 @@ struct CellGrid {
         }
         if (r2 < radius2) f(j, xij, r2);
       }
-      // Advance the odometer over the (up to) 3^Dim cells.
-      int d = 0;
+      // Advance the odometer over the rows (axes 1 .. Dim-1).
+      int d = 1;
       while (d < Dim && c[d] == hi[d]) {
         c[d] = lo[d];
         ++d;
       }
-      if (d == Dim) return;
+      if (d >= Dim) return;
       ++c[d];
     }
   }

@@ -25,11 +25,14 @@ template <class MemorySpace>
 struct NeighbourList {
   using memory_space = MemorySpace;
   IndexField<MemorySpace> offsets;     // [num_targets + 1]
-  IndexField<MemorySpace> neighbours;  // [num_pairs] source indices
+  IndexField<MemorySpace> neighbours;  // source indices; the first num_pairs() are in use
   Real radius = 0;
+  std::size_t pairs = 0;
 
   std::size_t num_targets() const { return offsets.extent(0) == 0 ? 0 : offsets.extent(0) - 1; }
-  std::size_t num_pairs() const { return neighbours.extent(0); }
+  std::size_t num_pairs() const { return pairs; }
+  /// Pairs the storage can hold before update_neighbour_list must reallocate.
+  std::size_t capacity() const { return neighbours.extent(0); }
 
   KOKKOS_INLINE_FUNCTION int begin(int i) const { return offsets(i); }
   KOKKOS_INLINE_FUNCTION int end(int i) const { return offsets(i + 1); }
@@ -56,11 +59,13 @@ KOKKOS_INLINE_FUNCTION PairGeometry<Dim> pair_geometry(const TargetView& xi, int
   return p;
 }
 
-/// Neighbours within `radius` in `sources` (binned in `grid`) of every particle in `targets`.
+/// Recomputes `list` for the current positions: neighbours within `radius` in the set binned in
+/// `grid` of every particle in `targets`. Reuses the list's storage when it is large enough (a
+/// solver calls this every step), growing it by 25% headroom otherwise.
 template <class ExecSpace, int Dim, class MemorySpace>
-NeighbourList<MemorySpace> build_neighbour_list(const ExecSpace& exec, const VectorField<Dim, MemorySpace>& targets,
-                                                const CellGrid<Dim, MemorySpace>& grid, Real radius,
-                                                SelfPairs self = SelfPairs::Include) {
+void update_neighbour_list(const ExecSpace& exec, NeighbourList<MemorySpace>& list,
+                           const VectorField<Dim, MemorySpace>& targets, const CellGrid<Dim, MemorySpace>& grid,
+                           Real radius, SelfPairs self = SelfPairs::Include) {
   if (!(radius > 0))
     throw std::invalid_argument("build_neighbour_list: radius must be > 0 (got " + std::to_string(radius) + ")");
   if (radius > grid.cell_size)
@@ -72,9 +77,8 @@ NeighbourList<MemorySpace> build_neighbour_list(const ExecSpace& exec, const Vec
     throw std::invalid_argument("build_neighbour_list: SelfPairs::Exclude needs targets to be the binned set");
 
   const std::size_t n = targets.extent(0);
-  NeighbourList<MemorySpace> list;
   list.radius = radius;
-  list.offsets = IndexField<MemorySpace>("spsph::NeighbourList::offsets", n + 1);
+  if (list.offsets.extent(0) != n + 1) list.offsets = IndexField<MemorySpace>("spsph::NeighbourList::offsets", n + 1);
   const auto offsets = list.offsets;
   const Real radius2 = radius * radius;
   const bool skip_self = self == SelfPairs::Exclude;
@@ -87,6 +91,7 @@ NeighbourList<MemorySpace> build_neighbour_list(const ExecSpace& exec, const Vec
         grid.for_each_within(xi, radius2, [&](const int j, const Vec<Dim>&, const Real) {
           if (!(skip_self && j == static_cast<int>(i))) ++count;
         });
+        if (i == 0) offsets(0) = 0;
         offsets(i + 1) = count;
       });
   int total = 0;
@@ -97,8 +102,13 @@ NeighbourList<MemorySpace> build_neighbour_list(const ExecSpace& exec, const Vec
         if (final) offsets(c) = running;
       },
       total);
-  list.neighbours = IndexField<MemorySpace>(
-      Kokkos::view_alloc("spsph::NeighbourList::neighbours", Kokkos::WithoutInitializing), total);
+  list.pairs = static_cast<std::size_t>(total);
+  if (list.capacity() < list.pairs) {
+    const std::size_t grown = list.capacity() == 0 ? list.pairs : list.pairs + list.pairs / 4;
+    list.neighbours = IndexField<MemorySpace>();  // release before allocating the larger one
+    list.neighbours = IndexField<MemorySpace>(
+        Kokkos::view_alloc("spsph::NeighbourList::neighbours", Kokkos::WithoutInitializing), grown);
+  }
   const auto neighbours = list.neighbours;
   Kokkos::parallel_for(
       "spsph::neighbour_fill", Kokkos::RangePolicy<ExecSpace>(exec, 0, n), KOKKOS_LAMBDA(const std::size_t i) {
@@ -110,6 +120,16 @@ NeighbourList<MemorySpace> build_neighbour_list(const ExecSpace& exec, const Vec
         });
       });
   exec.fence();
+}
+
+/// Neighbours within `radius` in `sources` (binned in `grid`) of every particle in `targets`, in a
+/// new list with exactly the storage it needs.
+template <class ExecSpace, int Dim, class MemorySpace>
+NeighbourList<MemorySpace> build_neighbour_list(const ExecSpace& exec, const VectorField<Dim, MemorySpace>& targets,
+                                                const CellGrid<Dim, MemorySpace>& grid, Real radius,
+                                                SelfPairs self = SelfPairs::Include) {
+  NeighbourList<MemorySpace> list;
+  update_neighbour_list(exec, list, targets, grid, radius, self);
   return list;
 }
 
