@@ -33,8 +33,12 @@ add_test(NAME app.no_subcommand_fails COMMAND spsph)
 set_tests_properties(app.no_subcommand_fails PROPERTIES WILL_FAIL TRUE LABELS app)
 
 # The exported package: install into a scratch prefix, then build and run a consumer against it.
-add_test(NAME package.find_package_consumer
-         COMMAND ${CMAKE_COMMAND} -DSPSPH_BUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
-                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -DKokkos_DIR=${Kokkos_DIR}
-                 -DCXX=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
-set_tests_properties(package.find_package_consumer PROPERTIES LABELS package)
+# (Not in sanitizer builds: the installed static library would need the sanitizer runtimes in the
+# consumer too.)
+if(NOT SPSPH_SANITIZE)
+  add_test(NAME package.find_package_consumer
+           COMMAND ${CMAKE_COMMAND} -DSPSPH_BUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -DKokkos_DIR=${Kokkos_DIR}
+                   -DCXX=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+  set_tests_properties(package.find_package_consumer PROPERTIES LABELS package)
+endif()
