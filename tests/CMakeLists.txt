@@ -1,17 +1,21 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_executable(spsph-tests
-  TestMain.cpp
-  TestSmoothingKernel.cpp
-  TestLattice.cpp
-  TestCellGrid.cpp
-  TestNeighbourList.cpp
-  TestShepardInterpolation.cpp
-  TestPairLoops.cpp)
-target_link_libraries(spsph-tests PRIVATE spsph::kernels GTest::gtest spsph_warnings)
-# PRE_TEST: listing the tests needs to run the binary, which a CUDA build cannot do without a GPU.
-gtest_discover_tests(spsph-tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit)
+# One executable per Test*.cpp (Cabana style): each builds on its own, e.g.
+#   cmake --build build/openmp --target TestNeighbourList && ./build/openmp/tests/TestNeighbourList
+add_library(spsph_test_main STATIC TestMain.cpp)
+target_link_libraries(spsph_test_main PUBLIC Kokkos::kokkos GTest::gtest)
+file(GLOB spsph_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/Test*.cpp)
+list(REMOVE_ITEM spsph_test_sources ${CMAKE_CURRENT_SOURCE_DIR}/TestMain.cpp)
+foreach(source ${spsph_test_sources})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE spsph::io spsph::kernels spsph_test_main spsph_warnings)
+  target_compile_definitions(${name} PRIVATE SPSPH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                             SPSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # PRE_TEST: listing the tests runs the binary, which a CUDA build cannot do without a GPU.
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit)
+endforeach()
 
 add_executable(spsph-determinism-probe determinism_probe.cpp)
 target_link_libraries(spsph-determinism-probe PRIVATE spsph::kernels spsph_warnings)

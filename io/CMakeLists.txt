@@ -1,0 +1,12 @@
+# spsph::io — case files (TOML), output (HDF5 + XDMF, probes CSV, summary JSON).
+find_package(tomlplusplus 3 REQUIRED)
+file(GLOB spsph_io_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(spsph_io STATIC ${spsph_io_sources})
+add_library(spsph::io ALIAS spsph_io)
+set_target_properties(spsph_io PROPERTIES EXPORT_NAME io POSITION_INDEPENDENT_CODE ON)
+target_include_directories(spsph_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(spsph_io PUBLIC spsph::kernels HDF5::HDF5 PRIVATE tomlplusplus::tomlplusplus
+                                      $<BUILD_INTERFACE:spsph_warnings>)
+install(TARGETS spsph_io EXPORT spsphTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

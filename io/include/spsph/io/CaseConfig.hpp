@@ -1,0 +1,124 @@
+#pragma once
+// Everything a case file says, after parsing and validation (io/CaseFile.hpp), in SI units.
+// Plain host data: the solver turns it into particle sets and device parameters.
+//
+// Vectors are std::array<double, 3>; only the first `dim` components are meaningful.
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace spsph::io {
+
+using Vec3 = std::array<double, 3>;
+
+enum class Method { StandardSph, StressParticleSph };
+enum class MaterialModel { LinearElastic, DruckerPrager, PerzynaVonMises };
+enum class DensityMode { Constant, Continuity };
+enum class Placement { NodeCentred, CellCentred };
+
+/// One rectangular lattice block of nodes (Section 4.2.1).
+struct BlockConfig {
+  std::string name;
+  Vec3 origin{};                      // [m] lower corner
+  std::array<int, 3> count{1, 1, 1};  // nodes per axis
+  Placement placement = Placement::NodeCentred;
+  bool face_volume_fractions = true;  // edge 1/2, corner 1/4 masses
+};
+
+struct MaterialConfig {
+  MaterialModel model = MaterialModel::LinearElastic;
+  double density = 0;        // rho_0 [kg/m^3]
+  double young_modulus = 0;  // E [Pa]
+  double poisson_ratio = 0;  // nu [-]
+  // Drucker-Prager
+  double cohesion = 0;         // c [Pa]
+  double friction_angle = 0;   // phi [rad] (case files give degrees)
+  double dilatancy_angle = 0;  // psi [rad]
+  // Perzyna / von Mises
+  double yield_stress = 0;             // Y_0 = f_c [Pa]
+  double fluidity = 0;                 // gamma [1/s]
+  double rate_exponent = 1;            // N [-]
+  double softening_modulus = 0;        // H [Pa], Eq. (3.27); negative softens
+  double strength_reduction_rate = 0;  // a [1/s] in Y = (1 - a t) Y_0, Eq. (5.1)
+};
+
+/// Selects nodes for a boundary group or an initial condition.
+struct Selector {
+  /// Faces of the (first) block: "x-", "x+", "y-", "y+", "z-", "z+"; a node on any listed face
+  /// is selected.
+  std::vector<std::string> faces;
+  /// Or/and an axis-aligned box [box_min, box_max] (inclusive); used when has_box.
+  bool has_box = false;
+  Vec3 box_min{};
+  Vec3 box_max{};
+};
+
+/// A condition imposed directly on boundary nodes (small-displacement cases, with CSPM).
+struct BoundaryGroupConfig {
+  std::string name;
+  Selector select;
+  /// Components of velocity held fixed, with their values [m/s] (e.g. {0: 0.0} fixes u_x = 0).
+  std::vector<std::pair<int, double>> fixed_velocity;
+  /// Traction components (normal = axis of the face) set to zero on these nodes.
+  std::vector<int> zero_traction;
+  /// Symmetry plane normal to this axis (-1: none): zero normal velocity and zero shear stress.
+  int symmetry_axis = -1;
+};
+
+struct InitialVelocityConfig {
+  Selector select;
+  Vec3 velocity{};  // [m/s]
+};
+
+struct ProbeConfig {
+  std::string name;   // CSV column, e.g. "ux_x0", "sxx_x0035"
+  std::string field;  // "ux", "uy", "sxx", "syy", "sxy", "szz", "eps_p", "x", "y"
+  std::string set;    // "nodes" or "stress_points"
+  Vec3 point{};       // sampled at the particle nearest to this point at t = 0 [m]
+};
+
+struct MethodConfig {
+  Method method = Method::StandardSph;
+  std::string kernel = "cubic_spline";  // or "wendland_c2"
+  double h_over_dx = 1.0;               // smoothing length h = h_over_dx * dx
+  DensityMode density = DensityMode::Constant;
+  bool cspm = false;             // CSPM-corrected gradients, Eqs. (4.79)-(4.81)
+  bool update_positions = true;  // false: nodes stay at their initial positions
+  double xsph_epsilon = 0;       // XSPH, Eq. (4.46); 0 disables
+  double av_alpha = 0;           // artificial viscosity, Eqs. (4.71)-(4.73)
+  double av_beta = 0;
+  double damping = 0;  // mu_d [1/s], Eq. (4.74)
+};
+
+struct TimeConfig {
+  double end_time = 0;         // [s]
+  std::optional<double> dt;    // fixed step [s]; otherwise from the Courant number
+  double courant = 0.2;        // C_o = c dt / h, Eq. (4.117)
+  bool force_dt = false;       // allow a dt above the stability limit
+  double output_interval = 0;  // [s] between HDF5 frames; 0: first and last only
+  long max_steps = -1;         // -1: unlimited
+};
+
+struct GravityConfig {
+  Vec3 acceleration{};   // [m/s^2], e.g. {0, -9.81}
+  double ramp_time = 0;  // [s] linear ramp from 0 to full; 0: applied at once
+};
+
+struct CaseConfig {
+  std::string name;    // case name (file stem unless `name` is given)
+  std::string source;  // path of the case file, or "<built-in>"
+  int dim = 2;
+  double dx = 0;  // lattice spacing [m]
+  std::vector<BlockConfig> blocks;
+  MaterialConfig material;
+  MethodConfig method;
+  TimeConfig time;
+  GravityConfig gravity;
+  std::vector<InitialVelocityConfig> initial_velocity;
+  std::vector<BoundaryGroupConfig> boundaries;
+  std::vector<ProbeConfig> probes;
+};
+
+}  // namespace spsph::io
