@@ -1,0 +1,37 @@
+#pragma once
+// summary.json: one object describing a finished run, written atomically (it appears complete or
+// not at all). Key order: "case", "backend", "threads", "n_nodes", "n_stress_points", "steps",
+// "final_time", "wall_seconds", "node_steps_per_s", then `extra_strings` in order, then "metrics".
+// Doubles are written in their shortest round-trip form; non-finite doubles as null.
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace spsph::io {
+
+struct RunSummary {
+  std::string case_name, backend;
+  int threads = 1;
+  std::size_t n_nodes = 0, n_stress_points = 0;
+  long steps = 0;
+  double final_time = 0, wall_seconds = 0, node_steps_per_s = 0;
+  std::vector<std::pair<std::string, std::string>> extra_strings;  // e.g. {"method", "standard_sph"}
+  std::vector<std::pair<std::string, double>> metrics;             // case-specific results
+};
+
+/// The JSON text (2-space indented, trailing newline). Throws std::runtime_error if an extra key
+/// repeats a fixed key or another extra key, or a metric name repeats (JSON objects need unique keys).
+std::string summary_json(const RunSummary& summary);
+
+/// Writes summary_json(summary) to `file` via `<file>.partial` + rename.
+void write_summary_json(const std::filesystem::path& file, const RunSummary& summary);
+
+/// `text` as a JSON string literal, quotes included (assumes UTF-8; control characters escaped).
+std::string json_string(const std::string& text);
+/// `value` as a JSON number (shortest round-trip form), or null if not finite.
+std::string json_number(double value);
+
+}  // namespace spsph::io
