@@ -5,8 +5,11 @@
 //
 // which vanishes for a uniform field. In Stress-Particle SPH the targets are stress-points (u_i is
 // the velocity interpolated onto them) and the sources are nodes; in Standard SPH both are nodes.
+// With a CSPM correction (CspmCorrection.hpp) the kernel gradient is corrected per target, which
+// makes the gradient of a linear field exact, also at boundaries.
 
 #include <spsph/core/Types.hpp>
+#include <spsph/kernels/CspmCorrection.hpp>
 #include <spsph/kernels/NeighbourList.hpp>
 #include <spsph/kernels/ShepardInterpolation.hpp>
 
@@ -20,7 +23,8 @@ void compute_velocity_gradient(const ExecSpace& exec, const NeighbourList<Memory
                                const nondeduced_t<VectorField<Dim, MemorySpace>>& source_velocity,
                                const nondeduced_t<ScalarField<MemorySpace>>& source_mass,
                                const nondeduced_t<ScalarField<MemorySpace>>& source_density, const Kernel& kernel,
-                               const nondeduced_t<TensorField<Dim, MemorySpace>>& velocity_gradient) {
+                               const nondeduced_t<TensorField<Dim, MemorySpace>>& velocity_gradient,
+                               const nondeduced_t<TensorField<Dim, MemorySpace>>& cspm_correction = {}) {
   Kokkos::parallel_for(
       "spsph::velocity_gradient", Kokkos::RangePolicy<ExecSpace>(exec, 0, list.num_targets()),
       KOKKOS_LAMBDA(const int i) {
@@ -28,7 +32,7 @@ void compute_velocity_gradient(const ExecSpace& exec, const NeighbourList<Memory
         for (int k = list.begin(i); k < list.end(i); ++k) {
           const int j = list.neighbour(k);
           const auto pair = pair_geometry<Dim>(target_position, i, source_position, j);
-          const auto dw = kernel.gradient(pair.xij, pair.r);
+          const auto dw = corrected_gradient<Dim>(kernel.gradient(pair.xij, pair.r), cspm_correction, i);
           const Real volume = source_mass(j) / source_density(j);
           for (int a = 0; a < Dim; ++a) {
             const Real du = volume * (source_velocity(j, a) - target_velocity(i, a));

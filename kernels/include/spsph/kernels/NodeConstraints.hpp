@@ -1,0 +1,55 @@
+#pragma once
+// Conditions imposed directly on boundary nodes (small-displacement cases, Section 5.3): fixed
+// velocity components, zero stress components (zero traction on a face: sigma_nn, sigma_nt = 0;
+// symmetry: zero normal velocity and zero shear stress). Applied to the state after every RK4
+// stage update.
+
+#include <spsph/core/StressLayout.hpp>
+#include <spsph/core/Types.hpp>
+
+#include <cstdint>
+
+namespace spsph {
+
+template <int Dim, class MemorySpace>
+struct NodeConstraints {
+  FlagField<MemorySpace> fixed_velocity_mask;  // bit d: u_d is held at fixed_velocity(i, d)
+  VectorField<Dim, MemorySpace> fixed_velocity;
+  FlagField<MemorySpace> zero_stress_mask;  // bit c: stress component c (StressLayout order) is zero
+  bool any = false;
+
+  NodeConstraints() = default;
+  explicit NodeConstraints(std::size_t n)
+      : fixed_velocity_mask("constraints.fixed_velocity_mask", n),
+        fixed_velocity("constraints.fixed_velocity", n),
+        zero_stress_mask("constraints.zero_stress_mask", n) {}
+};
+
+/// Stress component index (StressLayout<Dim>) of sigma_ab.
+template <int Dim>
+constexpr int stress_component(int a, int b) {
+  if (a > b) return stress_component<Dim>(b, a);
+  if (a == b) return a == 0 ? StressLayout<Dim>::xx : (a == 1 ? StressLayout<Dim>::yy : StressLayout<Dim>::zz);
+  if constexpr (Dim == 2) return StressLayout<2>::xy;
+  if constexpr (Dim == 3) return a == 0 ? (b == 1 ? StressLayout<3>::xy : StressLayout<3>::xz) : StressLayout<3>::yz;
+  return -1;
+}
+
+template <class ExecSpace, int Dim, class MemorySpace, class StressView>
+void apply_node_constraints(const ExecSpace& exec, const NodeConstraints<Dim, MemorySpace>& constraints,
+                            const VectorField<Dim, MemorySpace>& velocity, const StressView& stress) {
+  if (!constraints.any) return;
+  const int ncomp = static_cast<int>(stress.extent(1));
+  Kokkos::parallel_for(
+      "spsph::node_constraints", Kokkos::RangePolicy<ExecSpace>(exec, 0, velocity.extent(0)),
+      KOKKOS_LAMBDA(const int i) {
+        const std::uint32_t vmask = constraints.fixed_velocity_mask(i);
+        for (int d = 0; d < Dim; ++d)
+          if (vmask & (1u << d)) velocity(i, d) = constraints.fixed_velocity(i, d);
+        const std::uint32_t smask = constraints.zero_stress_mask(i);
+        for (int c = 0; c < ncomp; ++c)
+          if (smask & (1u << c)) stress(i, c) = 0;
+      });
+}
+
+}  // namespace spsph

@@ -1,0 +1,53 @@
+#pragma once
+// Position update once per step, after RK4:
+//   x^{t+dt} = x^t + dt (u^{t+dt} + u^t) / 2                                 Eqs. (4.113)-(4.114)
+// or XSPH
+//   x^{t+dt} = x^t + dt (u_i^{t+dt} + eps sum_j (m_j / rho_j) (u_j - u_i) W_ij)   Eq. (4.115)
+// Erratum: (4.115) as printed multiplies the velocity difference by grad W_ij; XSPH (Monaghan 1989)
+// averages with W_ij itself, which is what the smoothing argument of Section 4.3 describes.
+
+#include <spsph/core/Types.hpp>
+#include <spsph/kernels/NeighbourList.hpp>
+#include <spsph/kernels/ShepardInterpolation.hpp>
+
+namespace spsph {
+
+/// Adds this step's move to `displacement` (the accumulated displacement since t = 0) and, when
+/// `move_particles`, to `position`. Small-displacement cases keep positions fixed but still report
+/// displacements. `step_scratch` holds the moves so that XSPH reads unmoved neighbours.
+template <class ExecSpace, int Dim, class MemorySpace, class Kernel>
+void update_positions(const ExecSpace& exec, const NeighbourList<MemorySpace>& list,
+                      const VectorField<Dim, MemorySpace>& position,
+                      const nondeduced_t<VectorField<Dim, MemorySpace>>& velocity_new,
+                      const nondeduced_t<VectorField<Dim, MemorySpace>>& velocity_old,
+                      const nondeduced_t<ScalarField<MemorySpace>>& mass,
+                      const nondeduced_t<ScalarField<MemorySpace>>& density, const Kernel& kernel, Real dt,
+                      Real xsph_epsilon, bool move_particles,
+                      const nondeduced_t<VectorField<Dim, MemorySpace>>& displacement,
+                      const nondeduced_t<VectorField<Dim, MemorySpace>>& step_scratch) {
+  const std::size_t n = position.extent(0);
+  Kokkos::parallel_for(
+      "spsph::position_update", Kokkos::RangePolicy<ExecSpace>(exec, 0, n), KOKKOS_LAMBDA(const int i) {
+        Real v[Dim];
+        if (xsph_epsilon > 0) {
+          for (int d = 0; d < Dim; ++d) v[d] = velocity_new(i, d);
+          for (int k = list.begin(i); k < list.end(i); ++k) {
+            const int j = list.neighbour(k);
+            const Real w = mass(j) / density(j) * kernel.value(pair_geometry<Dim>(position, i, position, j).r);
+            for (int d = 0; d < Dim; ++d) v[d] += xsph_epsilon * w * (velocity_new(j, d) - velocity_new(i, d));
+          }
+        } else {
+          for (int d = 0; d < Dim; ++d) v[d] = Real(0.5) * (velocity_new(i, d) + velocity_old(i, d));
+        }
+        for (int d = 0; d < Dim; ++d) step_scratch(i, d) = dt * v[d];
+      });
+  Kokkos::parallel_for(
+      "spsph::position_move", Kokkos::RangePolicy<ExecSpace>(exec, 0, n), KOKKOS_LAMBDA(const int i) {
+        for (int d = 0; d < Dim; ++d) {
+          displacement(i, d) += step_scratch(i, d);
+          if (move_particles) position(i, d) += step_scratch(i, d);
+        }
+      });
+}
+
+}  // namespace spsph

@@ -1,0 +1,181 @@
+#pragma once
+// Standard (collocated) SPH for soils: velocity and stress on the same nodes, Eqs. (4.47)-(4.50),
+// integrated with classic RK4 (4.107)-(4.112); positions once per step, (4.113)-(4.115).
+//
+// Per RK4 stage (Section 4.6 / L1717-1769 order): constraints and stress return on the stage state
+// -> CSPM matrices (once per step, positions are fixed within a step) -> velocity gradient ->
+// stress rate (Jaumann + material) and density rate -> acceleration (stress divergence, AV, body
+// force, damping) -> stage update.
+
+#include <spsph/core/NodeSet.hpp>
+#include <spsph/core/StressLayout.hpp>
+#include <spsph/core/Types.hpp>
+#include <spsph/kernels/CspmCorrection.hpp>
+#include <spsph/kernels/MomentumRate.hpp>
+#include <spsph/kernels/NeighbourList.hpp>
+#include <spsph/kernels/NodeConstraints.hpp>
+#include <spsph/kernels/PositionUpdate.hpp>
+#include <spsph/kernels/StressRate.hpp>
+#include <spsph/kernels/VelocityGradient.hpp>
+#include <spsph/solver/Rk4.hpp>
+
+#include <stdexcept>
+
+namespace spsph {
+
+template <int Dim>
+struct StandardSphSettings {
+  Real dt = 0;                // [s]
+  Real smoothing_length = 0;  // h [m]
+  Real av_alpha = 0, av_beta = 0;
+  Real damping = 0;  // mu_d [1/s]
+  Vec<Dim> gravity{};
+  Real gravity_ramp_time = 0;  // [s]; 0: full gravity from t = 0
+  bool cspm = false;
+  bool continuity_density = false;  // else constant density
+  bool update_positions = true;
+  Real xsph_epsilon = 0;
+};
+
+template <int Dim, class Material, class Kernel, class ExecSpace = DefaultExecSpace>
+class StandardSphSolver {
+ public:
+  using memory_space = typename ExecSpace::memory_space;
+  static constexpr int stress_components = StressLayout<Dim>::count;
+  using Stress = ComponentField<stress_components, memory_space>;
+  using Vector = VectorField<Dim, memory_space>;
+  using Scalar = ScalarField<memory_space>;
+
+  StandardSphSolver(NodeSet<Dim, memory_space> nodes, const Material& material, const Kernel& kernel,
+                    const StandardSphSettings<Dim>& settings, NodeConstraints<Dim, memory_space> constraints)
+      : nodes_(nodes), material_(material), kernel_(kernel), settings_(settings), constraints_(constraints) {
+    if (!(settings.dt > 0)) throw std::invalid_argument("StandardSphSolver: dt must be > 0");
+    const std::size_t n = nodes.size();
+    stress_ = Stress("nodes.stress", n);
+    plastic_strain_ = Scalar("nodes.plastic_strain", n);
+    initial_position_ = Vector("nodes.initial_position", n);
+    Kokkos::deep_copy(initial_position_, nodes.position);
+    u_stage_ = Vector("rk4.u_stage", n), u_acc_ = Vector("rk4.u_acc", n), u_rate_ = Vector("rk4.u_rate", n);
+    s_stage_ = Stress("rk4.s_stage", n), s_acc_ = Stress("rk4.s_acc", n), s_rate_ = Stress("rk4.s_rate", n);
+    e_stage_ = Scalar("rk4.e_stage", n), e_acc_ = Scalar("rk4.e_acc", n), e_rate_ = Scalar("rk4.e_rate", n);
+    r_stage_ = Scalar("rk4.r_stage", n), r_acc_ = Scalar("rk4.r_acc", n), r_rate_ = Scalar("rk4.r_rate", n);
+    u_old_ = Vector("nodes.u_old", n);
+    displacement_scratch_ = Vector("nodes.displacement_scratch", n);
+    displacement_ = Vector("nodes.displacement", n);
+    // One material of uniform initial density: c from rho_0 of the first node.
+    if (n > 0) {
+      auto rho0 = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Kokkos::subview(nodes_.density, 0));
+      sound_speed_ = material_.sound_speed(rho0());
+    }
+    velocity_gradient_ = TensorField<Dim, memory_space>("nodes.velocity_gradient", n);
+    if (settings.cspm) cspm_ = TensorField<Dim, memory_space>("nodes.cspm_inverse", n);
+    apply_node_constraints(exec_, constraints_, nodes_.velocity, stress_);
+    rebuild_neighbours();
+  }
+
+  /// Sets the initial stress (e.g. a geostatic state) before the first step.
+  void set_stress(const Stress& s) {
+    Kokkos::deep_copy(stress_, s);
+    apply_node_constraints(exec_, constraints_, nodes_.velocity, stress_);
+  }
+
+  /// One RK4 step of size dt; positions (and the neighbour list) are updated at its end.
+  void step() {
+    Kokkos::deep_copy(exec_, u_stage_, nodes_.velocity);
+    Kokkos::deep_copy(exec_, s_stage_, stress_);
+    Kokkos::deep_copy(exec_, e_stage_, plastic_strain_);
+    Kokkos::deep_copy(exec_, r_stage_, nodes_.density);
+    Kokkos::deep_copy(exec_, u_old_, nodes_.velocity);
+    const Real dt = settings_.dt;
+    for (int s = 0; s < 4; ++s) {
+      const Real t_stage = time_ + rk4::stage_time[s] * dt;
+      evaluate_rates(t_stage);
+      const bool last = s == 3;
+      const Real next = last ? 0 : rk4::stage_time[s + 1] * dt;
+      const Real w = rk4::weight[s] * dt;
+      rk4::accumulate_stage(exec_, nodes_.velocity, u_rate_, u_acc_, u_stage_, w, next, s == 0, last);
+      rk4::accumulate_stage(exec_, stress_, s_rate_, s_acc_, s_stage_, w, next, s == 0, last);
+      rk4::accumulate_stage(exec_, plastic_strain_, e_rate_, e_acc_, e_stage_, w, next, s == 0, last);
+      if (settings_.continuity_density)
+        rk4::accumulate_stage(exec_, nodes_.density, r_rate_, r_acc_, r_stage_, w, next, s == 0, last);
+      const Real t_next = last ? time_ + dt : time_ + next;
+      if (last) {
+        apply_node_constraints(exec_, constraints_, nodes_.velocity, stress_);
+        return_stresses_to_yield_surface<ExecSpace, Dim, memory_space>(exec_, stress_, plastic_strain_, material_,
+                                                                       t_next);
+      } else {
+        apply_node_constraints(exec_, constraints_, u_stage_, s_stage_);
+        return_stresses_to_yield_surface<ExecSpace, Dim, memory_space>(exec_, s_stage_, e_stage_, material_, t_next);
+      }
+    }
+    ++steps_;
+    time_ = static_cast<Real>(steps_) * dt;  // not a running sum: no drift over 1e5 steps
+    update_positions(exec_, list_, nodes_.position, nodes_.velocity, u_old_, nodes_.mass, nodes_.density, kernel_, dt,
+                     settings_.xsph_epsilon, settings_.update_positions, displacement_, displacement_scratch_);
+    if (settings_.update_positions) rebuild_neighbours();
+    exec_.fence();
+  }
+
+  Real time() const { return time_; }
+  long steps() const { return steps_; }
+  const NodeSet<Dim, memory_space>& nodes() const { return nodes_; }
+  const Stress& stress() const { return stress_; }
+  const Scalar& plastic_strain() const { return plastic_strain_; }
+  const Vector& initial_position() const { return initial_position_; }
+  /// Displacement since t = 0, accumulated also when positions are not updated.
+  const Vector& displacement() const { return displacement_; }
+  const NeighbourList<memory_space>& neighbours() const { return list_; }
+  const StandardSphSettings<Dim>& settings() const { return settings_; }
+  Real sound_speed() const { return sound_speed_; }
+
+ private:
+  void rebuild_neighbours() {
+    const auto grid = build_cell_grid(exec_, nodes_.position, kernel_.support_radius());
+    update_neighbour_list(exec_, list_, nodes_.position, grid, kernel_.support_radius(), SelfPairs::Include);
+    if (settings_.cspm)
+      compute_cspm_correction(exec_, list_, nodes_.position, nodes_.position, nodes_.mass, nodes_.density, kernel_,
+                              cspm_);
+  }
+
+  /// Rates of the stage state (u_stage_, s_stage_, e_stage_, r_stage_) at time t.
+  void evaluate_rates(Real t) {
+    const Scalar density = settings_.continuity_density ? r_stage_ : nodes_.density;
+    compute_velocity_gradient(exec_, list_, nodes_.position, u_stage_, nodes_.position, u_stage_, nodes_.mass, density,
+                              kernel_, velocity_gradient_, cspm_);
+    compute_stress_rate<ExecSpace, Dim, memory_space>(exec_, velocity_gradient_, s_stage_, e_stage_, density, material_,
+                                                      t, s_rate_, e_rate_, r_rate_);
+    MomentumParameters<Dim> params;
+    params.av_alpha = settings_.av_alpha;
+    params.av_beta = settings_.av_beta;
+    params.sound_speed = sound_speed_;
+    params.smoothing_length = settings_.smoothing_length;
+    params.damping = settings_.damping;
+    params.cspm = settings_.cspm;
+    const Real ramp = settings_.gravity_ramp_time > 0 ? math::min(Real(1), t / settings_.gravity_ramp_time) : Real(1);
+    for (int d = 0; d < Dim; ++d) params.body_force[d] = ramp * settings_.gravity[d];
+    compute_momentum_rate(exec_, list_, nodes_.position, u_stage_, nodes_.mass, density, s_stage_, kernel_, params,
+                          cspm_, u_rate_);
+  }
+
+  ExecSpace exec_;
+  NodeSet<Dim, memory_space> nodes_;
+  Material material_;
+  Kernel kernel_;
+  StandardSphSettings<Dim> settings_;
+  NodeConstraints<Dim, memory_space> constraints_;
+  NeighbourList<memory_space> list_;
+  Stress stress_;
+  Scalar plastic_strain_;
+  Vector initial_position_;
+  Real sound_speed_ = 0;
+  Vector u_stage_, u_acc_, u_rate_, u_old_, displacement_, displacement_scratch_;
+  Stress s_stage_, s_acc_, s_rate_;
+  Scalar e_stage_, e_acc_, e_rate_;
+  Scalar r_stage_, r_acc_, r_rate_;
+  TensorField<Dim, memory_space> velocity_gradient_;
+  TensorField<Dim, memory_space> cspm_;  // empty unless settings.cspm
+  Real time_ = 0;
+  long steps_ = 0;
+};
+
+}  // namespace spsph
