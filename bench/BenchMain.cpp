@@ -3,9 +3,12 @@
 #include <spsph/core/BuildInfo.hpp>
 
 #include <benchmark/benchmark.h>
+
 #include <Kokkos_Core.hpp>
+#include <cstdlib>
 
 int main(int argc, char* argv[]) {
+  setenv("OMP_PROC_BIND", "false", /*overwrite=*/0);  // else Kokkos warns on stdout
   Kokkos::ScopeGuard kokkos(argc, argv);
   const auto info = spsph::build_info();
   benchmark::AddCustomContext("spsph_version", info.spsph_version);

@@ -25,5 +25,7 @@ echo "== build"
 cmake --build "build/$preset" -j "$jobs"
 echo "== test"
 # Two OpenMP threads on this 2-core machine; determinism tests set their own counts.
-OMP_NUM_THREADS=${OMP_NUM_THREADS:-2} OMP_PROC_BIND=${OMP_PROC_BIND:-false} \
+# Passive waiting: ctest runs two test processes at once on two cores, and spinning OpenMP threads
+# of one would starve the other (the viscoplastic slope test took 70 s instead of 54 s).
+OMP_NUM_THREADS=${OMP_NUM_THREADS:-2} OMP_PROC_BIND=${OMP_PROC_BIND:-false} OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive} \
   ctest --test-dir "build/$preset" --output-on-failure -j "$jobs" --timeout 600

@@ -10,7 +10,7 @@ list(REMOVE_ITEM spsph_test_sources ${CMAKE_CURRENT_SOURCE_DIR}/TestMain.cpp)
 foreach(source ${spsph_test_sources})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE spsph::io spsph::kernels spsph_test_main spsph_warnings)
+  target_link_libraries(${name} PRIVATE spsph::solver spsph::io spsph::kernels spsph_test_main spsph_warnings)
   target_compile_definitions(${name} PRIVATE SPSPH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                              SPSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # PRE_TEST: listing the tests runs the binary, which a CUDA build cannot do without a GPU.
@@ -35,6 +35,32 @@ add_test(NAME app.unknown_subcommand_fails COMMAND spsph frobnicate)
 set_tests_properties(app.unknown_subcommand_fails PROPERTIES WILL_FAIL TRUE LABELS app)
 add_test(NAME app.no_subcommand_fails COMMAND spsph)
 set_tests_properties(app.no_subcommand_fails PROPERTIES WILL_FAIL TRUE LABELS app)
+
+# Bad case files: exit code 2, a message naming the key, nothing written.
+foreach(bad unknown_key:material.youngs_modulus missing_dx:dx zero_dx:dx negative_young_modulus:material.young_modulus
+            poisson_ratio_half:material.poisson_ratio huge_h_over_dx:method.h_over_dx zero_end_time:time.end_time
+            unstable_dt:time.dt syntax_error:syntax_error.toml:2)
+  string(REPLACE ":" ";" parts "${bad}")
+  list(GET parts 0 name)
+  list(SUBLIST parts 1 -1 key_parts)
+  string(REPLACE ";" ":" key "${key_parts}")
+  add_test(NAME app.bad_case.${name}
+           COMMAND ${CMAKE_COMMAND} -DSPSPH=$<TARGET_FILE:spsph> -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/data/bad_cases/${name}.toml
+                   -DKEY=${key} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/bad_case_out/${name}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_case.cmake)
+  set_tests_properties(app.bad_case.${name} PROPERTIES LABELS app)
+endforeach()
+add_test(NAME app.unknown_case_name_fails COMMAND spsph run no_such_case --out ${CMAKE_CURRENT_BINARY_DIR}/no_such)
+set_tests_properties(app.unknown_case_name_fails PROPERTIES WILL_FAIL TRUE LABELS app)
+add_test(NAME app.cases_lists_bundled COMMAND spsph cases)
+set_tests_properties(app.cases_lists_bundled PROPERTIES PASS_REGULAR_EXPRESSION "slope_viscoplastic_std" LABELS app)
+add_test(NAME app.validate_bundled COMMAND spsph validate slope_elastic_std)
+set_tests_properties(app.validate_bundled PROPERTIES PASS_REGULAR_EXPRESSION "ok \\(2D, 441 nodes" LABELS app)
+# A run's HDF5 file lists every field with h5ls (ParaView opens the .xmf beside it).
+add_test(NAME app.run_default_case_output
+         COMMAND ${CMAKE_COMMAND} -DSPSPH=$<TARGET_FILE:spsph> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/default_case_out
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_default_run.cmake)
+set_tests_properties(app.run_default_case_output PROPERTIES LABELS app)
 
 # The exported package: install into a scratch prefix, then build and run a consumer against it.
 # (Not in sanitizer builds: the installed static library would need the sanitizer runtimes in the

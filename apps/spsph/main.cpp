@@ -1,9 +1,15 @@
 // spsph — thin command-line driver. Each subcommand lives in its own file; this one only parses.
 //
-//   spsph info [--json]      versions, enabled Kokkos backends, concurrency, build type
+//   spsph info [--json]                      versions, Kokkos backends, concurrency, build type
+//   spsph run [CASE] [--out DIR] [--end-time T] [--max-steps N] [--set key=value]... [--quiet]
+//   spsph validate CASE [--set key=value]... check a case without running it
+//   spsph cases                              list the bundled cases
 //
-// Kokkos options (--kokkos-threads=N, ...) are accepted before or after the subcommand.
+// CASE is a case file (TOML, docs/case-format.md) or the name of a bundled case. Exit codes: 0 ok,
+// 1 run-time failure, 2 bad input. Kokkos options (--kokkos-threads=N, ...) are accepted too.
 
+#include "BundledCases.hpp"
+#include "CaseCommands.hpp"
 #include "InfoCommand.hpp"
 
 #include <spsph/core/BuildInfo.hpp>
@@ -11,18 +17,38 @@
 #include <CLI/CLI.hpp>
 #include <Kokkos_Core.hpp>
 
+#include <cstdlib>
 #include <iostream>
 
 int main(int argc, char* argv[]) {
   CLI::App app{"spsph: Stress-Particle SPH for soil failure and landslide run-out"};
   app.set_version_flag("--version", spsph::build_info().spsph_version);
   app.require_subcommand(1);
-  app.allow_extras(false);
 
   spsph::app::InfoOptions info_options;
   auto* info = app.add_subcommand("info", "Print versions, Kokkos backends, concurrency and build type");
   info->add_flag("--json", info_options.json, "Print as JSON");
 
+  spsph::app::RunCommandOptions run_options;
+  auto* run = app.add_subcommand(
+      "run", "Run a case (default: the built-in " + std::string(spsph::app::default_case_name) + ")");
+  run->add_option("case", run_options.case_path, "Case file (.toml) or bundled case name");
+  run->add_option("--out", run_options.output_directory, "Output directory (default: out/<case name>)");
+  run->add_option("--end-time", run_options.end_time, "Override time.end_time [s]");
+  run->add_option("--max-steps", run_options.max_steps, "Stop after this many steps");
+  run->add_option("--set", run_options.overrides, "Override a case key: --set time.end_time=2e-5 (repeatable)");
+  run->add_flag("--quiet", run_options.quiet, "No progress output");
+
+  spsph::app::RunCommandOptions validate_options;
+  auto* validate = app.add_subcommand("validate", "Check a case file without running it");
+  validate->add_option("case", validate_options.case_path, "Case file (.toml) or bundled case name")->required();
+  validate->add_option("--set", validate_options.overrides, "Override a case key (repeatable)");
+
+  auto* cases = app.add_subcommand("cases", "List the bundled cases");
+
+  // Kokkos's OpenMP backend warns on stdout unless OMP_PROC_BIND is set; without a choice from the
+  // user, run unbound (what the OpenMP runtime does anyway) and keep the output clean.
+  setenv("OMP_PROC_BIND", "false", /*overwrite=*/0);
   // Kokkos strips its own --kokkos-* arguments from argv.
   Kokkos::ScopeGuard kokkos(argc, argv);
   try {
@@ -31,5 +57,8 @@ int main(int argc, char* argv[]) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   if (info->parsed()) return spsph::app::run_info(info_options, std::cout);
+  if (run->parsed()) return spsph::app::run_run(run_options, std::cout, std::cerr);
+  if (validate->parsed()) return spsph::app::run_validate(validate_options, std::cout, std::cerr);
+  if (cases->parsed()) return spsph::app::run_cases(std::cout);
   return 2;
 }

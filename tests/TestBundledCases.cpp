@@ -1,0 +1,159 @@
+// The bundled cases of cases/, run through the same path as `spsph run` (parse, set up, run,
+// write), with their results checked against the analytic solutions and the thesis's references:
+//   bar1d_dyka1995_std      Standard SPH without AV departs from the analytic free-end velocity
+//   bar1d_dyka1997_std_av   with AV, sigma_xx(0.035 m) follows the +/-98.95 MPa square wave
+//   slope_elastic_std       sigma_yy along the left boundary vs lithostatic -rho g (10 - y)
+//   slope_viscoplastic_std  failure time and factor of stability, Eq. (5.2)
+
+#include "BarAnalytic.hpp"
+#include "TestCommon.hpp"
+
+#include <spsph/io/CaseFile.hpp>
+#include <spsph/solver/RunCase.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ProbeTable {
+  std::vector<std::string> names;
+  std::map<std::string, std::vector<double>> columns;
+  const std::vector<double>& operator[](const std::string& n) const { return columns.at(n); }
+};
+
+ProbeTable read_probes(const fs::path& file) {
+  std::ifstream in(file);
+  ProbeTable t;
+  std::string line;
+  std::getline(in, line);
+  std::stringstream header(line);
+  for (std::string name; std::getline(header, name, ',');) t.names.push_back(name);
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::string cell;
+    for (const auto& name : t.names) {
+      std::getline(row, cell, ',');
+      t.columns[name].push_back(std::stod(cell));
+    }
+  }
+  return t;
+}
+
+struct CaseRun {
+  spsph::RunResult result;
+  ProbeTable probes;
+};
+
+CaseRun run_bundled(const std::string& name) {
+  const auto config = spsph::io::parse_case_file(fs::path(SPSPH_SOURCE_DIR) / "cases" / (name + ".toml"));
+  spsph::RunOptions options;
+  options.output_directory = fs::temp_directory_path() / ("spsph_case_" + name);
+  fs::remove_all(options.output_directory);
+  CaseRun run{spsph::run_case(config, options), {}};
+  run.probes = read_probes(options.output_directory / "probes.csv");
+  EXPECT_TRUE(fs::exists(options.output_directory / "output.h5"));
+  EXPECT_TRUE(fs::exists(options.output_directory / "output.xmf"));
+  EXPECT_TRUE(fs::exists(options.output_directory / "summary.json"));
+  return run;
+}
+
+double metric(const spsph::io::RunSummary& s, const std::string& key) {
+  for (const auto& [k, v] : s.metrics)
+    if (k == key) return v;
+  ADD_FAILURE() << "no metric " << key;
+  return std::nan("");
+}
+
+const spsph::test::BarAnalytic steel_bar{0.1333, -5.0, 7833, std::sqrt(200e9 / 7833)};
+
+TEST(BundledCases, AllValidate) {
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator(fs::path(SPSPH_SOURCE_DIR) / "cases")) {
+    if (entry.path().extension() != ".toml") continue;
+    const auto config = spsph::io::parse_case_file(entry.path());
+    EXPECT_GT(spsph::case_time_step(config), 0) << entry.path();
+    ++count;
+  }
+  EXPECT_GE(count, 4);
+}
+
+TEST(BundledCases, Bar1995StandardSphShowsTheTensileInstability) {
+  const auto run = run_bundled("bar1d_dyka1995_std");
+  const auto& t = run.probes["time"];
+  const auto& u = run.probes["ux_x0"];
+  const double switches[] = {6.596e-6, 46.166e-6, 59.356e-6, 98.927e-6};
+  double error = 0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    bool near_switch = false;
+    for (double s : switches) near_switch = near_switch || std::abs(t[k] - s) < 4e-6;
+    if (!near_switch) error = std::max(error, std::abs(u[k] - steel_bar.velocity(0.0, t[k])));
+  }
+  // Measured: 2.9 m/s on a 5 m/s square wave (with AV at twice the resolution: 0.6 m/s).
+  EXPECT_GT(error, 1.5);
+  EXPECT_EQ(run.result.summary.steps, 250);
+}
+
+TEST(BundledCases, Bar1997WithArtificialViscosityFollowsTheSquareWave) {
+  const auto run = run_bundled("bar1d_dyka1997_std_av");
+  const auto& t = run.probes["time"];
+  const auto& s = run.probes["sxx_x0035"];
+  const double x = 0.035, plateau = 0.5 * steel_bar.rho * steel_bar.c * 5.0;
+  for (double t_mid : {7e-6, 26e-6, 45.8e-6, 59.7e-6, 79e-6, 98.6e-6}) {
+    double sum = 0;
+    int count = 0;
+    for (std::size_t k = 0; k < t.size(); ++k)
+      if (std::abs(t[k] - t_mid) < 3e-6) sum += s[k], ++count;
+    ASSERT_GT(count, 0);
+    EXPECT_NEAR(sum / count, steel_bar.stress(x, t_mid), 0.1 * plateau) << "plateau at t = " << t_mid;
+  }
+  for (double t_switch : {13.522e-6, 39.239e-6, 52.430e-6, 66.283e-6, 92.0e-6}) {
+    const double level = 0.5 * (steel_bar.stress(x, t_switch - 2e-6) + steel_bar.stress(x, t_switch + 2e-6));
+    double crossing = -1;
+    for (std::size_t k = 1; k < t.size() && crossing < 0; ++k) {
+      if (std::abs(t[k] - t_switch) > 5e-6) continue;
+      const double a = s[k - 1] - level, b = s[k] - level;
+      if ((a <= 0 && b > 0) || (a >= 0 && b < 0)) crossing = t[k];
+    }
+    EXPECT_NEAR(crossing, t_switch, 3e-6) << "switch near t = " << t_switch;
+  }
+}
+
+TEST(BundledCases, ElasticSlopeLeftBoundaryIsNearLithostatic) {
+  const auto run = run_bundled("slope_elastic_std");
+  const double rho_g = 2000 * 9.81;
+  const std::map<std::string, double> depth_of = {
+      {"syy_x0_y0", 10.0}, {"syy_x0_y2p5", 7.5}, {"syy_x0_y5", 5.0}, {"syy_x0_y7p5", 2.5}};
+  for (const auto& [probe, depth] : depth_of) {
+    const double syy = run.probes[probe].back();
+    EXPECT_NEAR(syy, -rho_g * depth, 0.05 * rho_g * depth) << probe;  // measured within 3.2%
+  }
+  // At rest by t = 2 s (damping 50 1/s), top settled by about 1 cm.
+  EXPECT_LT(metric(run.result.summary, "kinetic_energy"), 1e-6);
+  EXPECT_NEAR(run.probes["disp_x0_y10"].back(), 0.0102, 0.002);
+  EXPECT_DOUBLE_EQ(run.result.summary.final_time, 2.0);
+}
+
+TEST(BundledCases, ViscoplasticSlopeFailureTimeAndFactorOfStability) {
+  const auto run = run_bundled("slope_viscoplastic_std");
+  const double t_fail = metric(run.result.summary, "probe.eps_p_x1_y10.first_nonzero_time");
+  ASSERT_FALSE(std::isnan(t_fail)) << "plastic strain never reached (1, 10)";
+  // Eq. (5.2): FoS = Y_failure / (sqrt(3) rho g H), Y_failure = (1 - 0.1 t_f) Y0.
+  const double fos = (1 - 0.1 * t_fail) * 2e5 / (std::sqrt(3.0) * 2000 * 9.81 * 10);
+  // Thesis: Blanc (2011) 0.26 (t = 5.58 s), Taylor (1937) 0.25 (t = 5.75 s). Measured here:
+  // t = 5.91 s, FoS = 0.241.
+  EXPECT_GT(t_fail, 5.0);
+  EXPECT_LT(t_fail, 6.5);
+  EXPECT_NEAR(fos, 0.25, 0.03);
+  // Plastic strain starts at the toe (bottom right) well before it reaches the crest.
+  EXPECT_LT(metric(run.result.summary, "probe.eps_p_x10_y0p5.first_nonzero_time"), t_fail);
+}
+
+}  // namespace
