@@ -6,7 +6,11 @@ add_library(spsph::io ALIAS spsph_io)
 set_target_properties(spsph_io PROPERTIES EXPORT_NAME io POSITION_INDEPENDENT_CODE ON)
 target_include_directories(spsph_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(spsph_io PUBLIC spsph::kernels HDF5::HDF5 PRIVATE tomlplusplus::tomlplusplus
-                                      $<BUILD_INTERFACE:spsph_warnings>)
+# Plain host C++ (no Kokkos): in a CUDA build nvcc_wrapper hands these files straight to the host
+# compiler, which also keeps toml++'s templates away from nvcc (which cannot parse them).
+target_link_libraries(spsph_io PUBLIC HDF5::HDF5 PRIVATE tomlplusplus::tomlplusplus $<BUILD_INTERFACE:spsph_warnings>)
+if(Kokkos_ENABLE_CUDA)
+  target_compile_options(spsph_io PRIVATE --host-only)
+endif()
 install(TARGETS spsph_io EXPORT spsphTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

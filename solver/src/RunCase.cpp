@@ -334,7 +334,9 @@ RunResult run_standard(const io::CaseConfig& config, const RunOptions& options, 
       if (std::isnan(probe_first_nonzero[p]) && h(p) != 0) probe_first_nonzero[p] = solver.time();
     }
   };
-  auto write_frame = [&]() { frames.write_frame(solver.steps(), solver.time(), {node_frame<Dim>(solver)}); };
+  auto write_frame = [&]() {
+    frames.write_frame(solver.steps(), solver.time(), std::vector<io::ParticleFrame>{node_frame<Dim>(solver)});
+  };
 
   if (log)
     *log << "case " << config.name << ": " << host_nodes.size() << " nodes, " << Dim << "D, "

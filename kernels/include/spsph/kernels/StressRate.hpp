@@ -10,6 +10,24 @@
 
 namespace spsph {
 
+/// Stress rate at one particle. (A separate function, not inline in the kernel below: CUDA lambdas
+/// may not first-capture variables inside `if constexpr`.)
+template <int Dim, class Material>
+KOKKOS_INLINE_FUNCTION SymTensor constitutive_rate(const Material& material, const SymTensor& s,
+                                                   const Real (&grad)[Dim][Dim], Real plastic_strain, Real time,
+                                                   Real& plastic_strain_rate) {
+  plastic_strain_rate = 0;
+  if constexpr (Dim == 1) {
+    // 1D bar: uniaxial stress, sigma_xx_dot = E eps_xx_dot (no rotation in 1D).
+    SymTensor rate;
+    rate.xx = material.uniaxial_stress_rate(grad[0][0]);
+    return rate;
+  } else {
+    const SymTensor eps_rate = strain_rate_from_gradient<Dim>(grad);
+    return jaumann_rate<Dim>(s, grad) + material.stress_rate(eps_rate, s, plastic_strain, time, plastic_strain_rate);
+  }
+}
+
 template <class ExecSpace, int Dim, class MemorySpace, class Material, class StressView>
 void compute_stress_rate(const ExecSpace& exec, const TensorField<Dim, MemorySpace>& velocity_gradient,
                          const StressView& stress, const ScalarField<MemorySpace>& plastic_strain,
@@ -24,16 +42,9 @@ void compute_stress_rate(const ExecSpace& exec, const TensorField<Dim, MemorySpa
           for (int b = 0; b < Dim; ++b) grad[a][b] = velocity_gradient(i, a, b);
           divergence += grad[a][a];
         }
-        const SymTensor s = load_stress<Dim>(stress, i);
         Real eps_p_rate = 0;
-        SymTensor rate;
-        if constexpr (Dim == 1) {
-          // 1D bar: uniaxial stress, sigma_xx_dot = E eps_xx_dot (no rotation in 1D).
-          rate.xx = material.uniaxial_stress_rate(grad[0][0]);
-        } else {
-          const SymTensor eps_rate = strain_rate_from_gradient<Dim>(grad);
-          rate = jaumann_rate<Dim>(s, grad) + material.stress_rate(eps_rate, s, plastic_strain(i), time, eps_p_rate);
-        }
+        const SymTensor rate =
+            constitutive_rate<Dim>(material, load_stress<Dim>(stress, i), grad, plastic_strain(i), time, eps_p_rate);
         store_stress<Dim>(stress_rate, i, rate);
         plastic_strain_rate(i) = eps_p_rate;
         density_rate(i) = -density(i) * divergence;

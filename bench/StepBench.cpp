@@ -1,0 +1,57 @@
+// Whole Standard SPH steps (RK4 incl. the neighbour rebuild after the position update) for a 2D
+// Drucker-Prager block under gravity on jittered-free lattices of 1e4, 1e5, 1e6 nodes
+// (h = 1.2 dx, dt at Courant number 0.2). Counter: node_steps_per_s. For reference, the thesis's
+// serial Fortran did about 4.4e4 node-steps/s for Standard SPH (Table 5.4).
+
+#include <spsph/core/Lattice.hpp>
+#include <spsph/core/SmoothingKernel.hpp>
+#include <spsph/core/materials/DruckerPrager.hpp>
+#include <spsph/kernels/ReorderByCell.hpp>
+#include <spsph/solver/StandardSphSolver.hpp>
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+namespace {
+
+using Exec = spsph::DefaultExecSpace;
+using MS = Exec::memory_space;
+
+void BM_StandardSphStep(benchmark::State& state) {
+  constexpr int D = 2;
+  const int side = static_cast<int>(std::lround(std::sqrt(static_cast<double>(state.range(0)))));
+  const double dx = 0.01;
+  spsph::LatticeBlock<D> block;
+  block.count = {side, side};
+  block.spacing = dx;
+  block.density = 2000;
+  auto nodes = spsph::make_lattice_nodes<D, MS>(block);
+  const auto grid = spsph::build_cell_grid(Exec(), nodes.position, 2.4 * dx);
+  spsph::reorder_by_cell(Exec(), nodes, grid);
+
+  spsph::DruckerPrager soil;
+  soil.elastic.young_modulus = 8e7;
+  soil.elastic.poisson_ratio = 0.3;
+  soil.cohesion = 1e3;
+  soil.friction_angle = 30 * M_PI / 180;
+  spsph::StandardSphSettings<D> settings;
+  settings.smoothing_length = 1.2 * dx;
+  settings.dt = 0.2 * settings.smoothing_length / soil.sound_speed(2000.0);
+  settings.gravity[1] = -9.81;
+  settings.av_alpha = 0.1;
+  settings.update_positions = true;
+  spsph::StandardSphSolver<D, spsph::DruckerPrager, spsph::CubicSplineKernel<D>, Exec> solver(
+      nodes, soil, spsph::CubicSplineKernel<D>(settings.smoothing_length), settings,
+      spsph::NodeConstraints<D, MS>());
+  solver.step();  // warm-up: first-touch of all work arrays
+  for (auto _ : state) solver.step();
+  state.counters["nodes"] = static_cast<double>(nodes.size());
+  state.counters["node_steps_per_s"] =
+      benchmark::Counter(static_cast<double>(nodes.size()), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["pairs"] = static_cast<double>(solver.neighbours().num_pairs());
+}
+
+BENCHMARK(BM_StandardSphStep)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
