@@ -42,8 +42,7 @@ void BM_StandardSphStep(benchmark::State& state) {
   settings.av_alpha = 0.1;
   settings.update_positions = true;
   spsph::StandardSphSolver<D, spsph::DruckerPrager, spsph::CubicSplineKernel<D>, Exec> solver(
-      nodes, soil, spsph::CubicSplineKernel<D>(settings.smoothing_length), settings,
-      spsph::NodeConstraints<D, MS>());
+      nodes, soil, spsph::CubicSplineKernel<D>(settings.smoothing_length), settings, spsph::NodeConstraints<D, MS>());
   solver.step();  // warm-up: first-touch of all work arrays
   for (auto _ : state) solver.step();
   state.counters["nodes"] = static_cast<double>(nodes.size());
@@ -52,6 +51,39 @@ void BM_StandardSphStep(benchmark::State& state) {
   state.counters["pairs"] = static_cast<double>(solver.neighbours().num_pairs());
 }
 
+/// The pieces of a step, to see where its time goes: one stage's fused pair loop (velocity gradient
+/// + acceleration) and one stage's Drucker-Prager stress rate, on the same block.
+void BM_StandardSphStagePairLoop(benchmark::State& state) {
+  constexpr int D = 2;
+  const int side = static_cast<int>(std::lround(std::sqrt(static_cast<double>(state.range(0)))));
+  const double dx = 0.01, h = 1.2 * dx;
+  spsph::LatticeBlock<D> block;
+  block.count = {side, side};
+  block.spacing = dx;
+  block.density = 2000;
+  auto nodes = spsph::make_lattice_nodes<D, MS>(block);
+  spsph::jitter_positions(nodes.velocity, 0.01, 3);
+  const spsph::CubicSplineKernel<D> w(h);
+  const auto list = spsph::find_neighbours(Exec(), nodes.position, nodes.position, w.support_radius());
+  spsph::ComponentField<4, MS> stress("stress", nodes.size());
+  spsph::TensorField<D, MS> grad("grad", nodes.size()), no_cspm;
+  spsph::VectorField<D, MS> acc("acc", nodes.size());
+  spsph::MomentumParameters<D> params;
+  params.av_alpha = 0.1;
+  params.sound_speed = 200;
+  params.smoothing_length = h;
+  for (auto _ : state) {
+    spsph::compute_standard_sph_rates(Exec(), list, nodes.position, nodes.velocity, nodes.mass, nodes.density, stress,
+                                      w, params, no_cspm, grad, acc);
+    Exec().fence();
+  }
+  state.counters["pairs_per_s"] =
+      benchmark::Counter(static_cast<double>(list.num_pairs()), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["node_stages_per_s"] =
+      benchmark::Counter(static_cast<double>(nodes.size()), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+BENCHMARK(BM_StandardSphStagePairLoop)->Arg(10000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_StandardSphStep)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

@@ -32,13 +32,21 @@ struct MomentumParameters {
   bool cspm = false;      // corrected difference form of the stress divergence
 };
 
-/// Row a of the stress tensor dotted with a Dim-vector g: (sigma . g)_a.
-template <int Dim>
-KOKKOS_INLINE_FUNCTION Real stress_row_dot(const SymTensor& s, int a, const Vec<Dim>& g) {
-  const Real row[3][3] = {{s.xx, s.xy, s.xz}, {s.xy, s.yy, s.yz}, {s.xz, s.yz, s.zz}};
-  Real r = 0;
-  for (int b = 0; b < Dim; ++b) r += row[a][b] * g[b];
-  return r;
+/// The in-plane (Dim x Dim) block of a stress-point's or node's stress: the tensor f^sigma of
+/// Eq. (3.62) whose divergence drives the momentum equation.
+template <int Dim, class StressView>
+KOKKOS_INLINE_FUNCTION void load_stress_matrix(const StressView& stress, int i, Real (&m)[Dim][Dim]) {
+  using L = StressLayout<Dim>;
+  m[0][0] = stress(i, L::xx);
+  if constexpr (Dim >= 2) {
+    m[1][1] = stress(i, L::yy);
+    m[0][1] = m[1][0] = stress(i, StressLayout<Dim>::xy);
+  }
+  if constexpr (Dim == 3) {
+    m[2][2] = stress(i, L::zz);
+    m[0][2] = m[2][0] = stress(i, StressLayout<3>::xz);
+    m[1][2] = m[2][1] = stress(i, StressLayout<3>::yz);
+  }
 }
 
 /// Artificial viscous pressure Pi_ij of Eqs. (4.71)-(4.73) for one material (equal h, c).
@@ -47,6 +55,41 @@ KOKKOS_INLINE_FUNCTION Real artificial_viscosity(Real u_dot_x, Real r2, Real h, 
   if (u_dot_x >= 0) return 0;  // only for approaching particles
   const Real phi = h * u_dot_x / (r2 + Real(0.01) * h * h);
   return (-alpha * c * phi + beta * phi * phi) / (Real(0.5) * (rho_i + rho_j));
+}
+
+/// Adds the contribution of neighbour j to the acceleration of node i: the stress term (symmetric
+/// form, or with CSPM the corrected difference form) and the artificial viscosity. si, sj are the
+/// in-plane stress blocks, `dw` is grad_i W_ij, `dwc` its CSPM-corrected version (= dw without
+/// CSPM), u_ij = u_i - u_j. Hot loop: one division per pair.
+template <int Dim>
+KOKKOS_INLINE_FUNCTION void accumulate_momentum_pair(const MomentumParameters<Dim>& params, const Real (&si)[Dim][Dim],
+                                                     const Real (&sj)[Dim][Dim], Real rho_i, Real rho_j, Real mass_j,
+                                                     const Vec<Dim>& uij, const PairGeometry<Dim>& pair,
+                                                     const Vec<Dim>& dw, const Vec<Dim>& dwc, Real (&acc)[Dim]) {
+  const Real inv_rho_j = 1 / rho_j;
+  if (params.cspm) {
+    const Real factor = mass_j * inv_rho_j / rho_i;
+    for (int a = 0; a < Dim; ++a)
+      for (int b = 0; b < Dim; ++b) acc[a] += factor * (sj[a][b] - si[a][b]) * dwc[b];
+  } else {
+    const Real ci = mass_j / (rho_i * rho_i), cj = mass_j * inv_rho_j * inv_rho_j;
+    for (int a = 0; a < Dim; ++a)
+      for (int b = 0; b < Dim; ++b) acc[a] += (ci * si[a][b] + cj * sj[a][b]) * dw[b];
+  }
+  if (params.av_alpha > 0 || params.av_beta > 0) {
+    Real u_dot_x = 0;
+    for (int d = 0; d < Dim; ++d) u_dot_x += uij[d] * pair.xij[d];
+    const Real pi = artificial_viscosity(u_dot_x, pair.r * pair.r, params.smoothing_length, params.sound_speed, rho_i,
+                                         rho_j, params.av_alpha, params.av_beta);
+    for (int a = 0; a < Dim; ++a) acc[a] -= mass_j * pi * dw[a];
+  }
+}
+
+/// The body force and damping terms, added once per node.
+template <int Dim, class VelocityView>
+KOKKOS_INLINE_FUNCTION void finish_acceleration(const MomentumParameters<Dim>& params, const VelocityView& velocity,
+                                                int i, Real (&acc)[Dim]) {
+  for (int a = 0; a < Dim; ++a) acc[a] += params.body_force[a] - params.damping * velocity(i, a);
 }
 
 template <class ExecSpace, int Dim, class MemorySpace, class Kernel, class StressView>
@@ -58,38 +101,24 @@ void compute_momentum_rate(const ExecSpace& exec, const NeighbourList<MemorySpac
                            const Kernel& kernel, const MomentumParameters<Dim>& params,
                            const nondeduced_t<TensorField<Dim, MemorySpace>>& cspm_correction,
                            const nondeduced_t<VectorField<Dim, MemorySpace>>& acceleration) {
-  const bool use_av = params.av_alpha > 0 || params.av_beta > 0;
   Kokkos::parallel_for(
       "spsph::momentum_rate", Kokkos::RangePolicy<ExecSpace>(exec, 0, list.num_targets()), KOKKOS_LAMBDA(const int i) {
-        const SymTensor si = load_stress<Dim>(stress, i);
-        const Real rho_i = density(i);
+        Real si[Dim][Dim], sj[Dim][Dim];
+        load_stress_matrix<Dim>(stress, i, si);
         Real acc[Dim] = {};
         for (int k = list.begin(i); k < list.end(i); ++k) {
           const int j = list.neighbour(k);
           if (j == i) continue;
           const auto pair = pair_geometry<Dim>(position, i, position, j);
           const auto dw = kernel.gradient(pair.xij, pair.r);
-          const SymTensor sj = load_stress<Dim>(stress, j);
-          const Real rho_j = density(j);
-          if (params.cspm) {
-            const auto dwc = corrected_gradient<Dim>(dw, cspm_correction, i);
-            const Real factor = mass(j) / (rho_j * rho_i);
-            const SymTensor ds = sj - si;
-            for (int a = 0; a < Dim; ++a) acc[a] += factor * stress_row_dot<Dim>(ds, a, dwc);
-          } else {
-            const SymTensor sym = (1 / (rho_i * rho_i)) * si + (1 / (rho_j * rho_j)) * sj;
-            for (int a = 0; a < Dim; ++a) acc[a] += mass(j) * stress_row_dot<Dim>(sym, a, dw);
-          }
-          if (use_av) {
-            Real u_dot_x = 0;
-            for (int d = 0; d < Dim; ++d) u_dot_x += (velocity(i, d) - velocity(j, d)) * pair.xij[d];
-            const Real pi = artificial_viscosity(u_dot_x, pair.r * pair.r, params.smoothing_length, params.sound_speed,
-                                                 rho_i, rho_j, params.av_alpha, params.av_beta);
-            for (int a = 0; a < Dim; ++a) acc[a] -= mass(j) * pi * dw[a];
-          }
+          Vec<Dim> uij;
+          for (int d = 0; d < Dim; ++d) uij[d] = velocity(i, d) - velocity(j, d);
+          load_stress_matrix<Dim>(stress, j, sj);
+          accumulate_momentum_pair<Dim>(params, si, sj, density(i), density(j), mass(j), uij, pair, dw,
+                                        corrected_gradient<Dim>(dw, cspm_correction, i), acc);
         }
-        for (int a = 0; a < Dim; ++a)
-          acceleration(i, a) = acc[a] + params.body_force[a] - params.damping * velocity(i, a);
+        finish_acceleration<Dim>(params, velocity, i, acc);
+        for (int a = 0; a < Dim; ++a) acceleration(i, a) = acc[a];
       });
 }
 

@@ -15,6 +15,16 @@
 
 namespace spsph {
 
+/// Adds neighbour j's term: grad[a][b] += V_j (u_j - u_i)[a] dW[b], with dW possibly CSPM-corrected.
+template <int Dim>
+KOKKOS_INLINE_FUNCTION void accumulate_velocity_gradient_pair(Real volume_j, const Vec<Dim>& uji, const Vec<Dim>& dw,
+                                                              Real (&grad)[Dim][Dim]) {
+  for (int a = 0; a < Dim; ++a) {
+    const Real du = volume_j * uji[a];
+    for (int b = 0; b < Dim; ++b) grad[a][b] += du * dw[b];
+  }
+}
+
 template <class ExecSpace, int Dim, class MemorySpace, class Kernel>
 void compute_velocity_gradient(const ExecSpace& exec, const NeighbourList<MemorySpace>& list,
                                const VectorField<Dim, MemorySpace>& target_position,
@@ -33,11 +43,9 @@ void compute_velocity_gradient(const ExecSpace& exec, const NeighbourList<Memory
           const int j = list.neighbour(k);
           const auto pair = pair_geometry<Dim>(target_position, i, source_position, j);
           const auto dw = corrected_gradient<Dim>(kernel.gradient(pair.xij, pair.r), cspm_correction, i);
-          const Real volume = source_mass(j) / source_density(j);
-          for (int a = 0; a < Dim; ++a) {
-            const Real du = volume * (source_velocity(j, a) - target_velocity(i, a));
-            for (int b = 0; b < Dim; ++b) grad[a][b] += du * dw[b];
-          }
+          Vec<Dim> uji;
+          for (int a = 0; a < Dim; ++a) uji[a] = source_velocity(j, a) - target_velocity(i, a);
+          accumulate_velocity_gradient_pair<Dim>(source_mass(j) / source_density(j), uji, dw, grad);
         }
         for (int a = 0; a < Dim; ++a)
           for (int b = 0; b < Dim; ++b) velocity_gradient(i, a, b) = grad[a][b];

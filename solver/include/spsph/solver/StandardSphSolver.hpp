@@ -3,9 +3,9 @@
 // integrated with classic RK4 (4.107)-(4.112); positions once per step, (4.113)-(4.115).
 //
 // Per RK4 stage (Section 4.6 / L1717-1769 order): constraints and stress return on the stage state
-// -> CSPM matrices (once per step, positions are fixed within a step) -> velocity gradient ->
-// stress rate (Jaumann + material) and density rate -> acceleration (stress divergence, AV, body
-// force, damping) -> stage update.
+// -> velocity gradient and acceleration (stress divergence, AV, body force, damping) in one pass
+// over the pairs -> stress rate (Jaumann + material) and density rate -> stage update. CSPM
+// matrices are computed once per step (positions are fixed within a step).
 
 #include <spsph/core/NodeSet.hpp>
 #include <spsph/core/StressLayout.hpp>
@@ -15,6 +15,7 @@
 #include <spsph/kernels/NeighbourList.hpp>
 #include <spsph/kernels/NodeConstraints.hpp>
 #include <spsph/kernels/PositionUpdate.hpp>
+#include <spsph/kernels/StandardSphRates.hpp>
 #include <spsph/kernels/StressRate.hpp>
 #include <spsph/kernels/VelocityGradient.hpp>
 #include <spsph/solver/Rk4.hpp>
@@ -153,8 +154,10 @@ class StandardSphSolver {
     params.cspm = settings_.cspm;
     const Real ramp = settings_.gravity_ramp_time > 0 ? math::min(Real(1), t / settings_.gravity_ramp_time) : Real(1);
     for (int d = 0; d < Dim; ++d) params.body_force[d] = ramp * settings_.gravity[d];
-    compute_momentum_rate(exec_, list_, nodes_.position, u_stage_, nodes_.mass, density, s_stage_, kernel_, params,
-                          cspm_, u_rate_);
+    compute_standard_sph_rates(exec_, list_, nodes_.position, u_stage_, nodes_.mass, density, s_stage_, kernel_, params,
+                               cspm_, velocity_gradient_, u_rate_);
+    compute_stress_rate<ExecSpace, Dim, memory_space>(exec_, velocity_gradient_, s_stage_, e_stage_, density, material_,
+                                                      t, s_rate_, e_rate_, r_rate_);
   }
 
   ExecSpace exec_;

@@ -1,0 +1,184 @@
+// The solver's building blocks on their own: the RK4 stage arithmetic, the Jaumann term, the CSPM
+// correction, the artificial viscosity's sign, continuity density and the XSPH position update.
+
+#include "TestCommon.hpp"
+
+#include <spsph/core/JaumannRate.hpp>
+#include <spsph/core/Lattice.hpp>
+#include <spsph/core/SmoothingKernel.hpp>
+#include <spsph/core/materials/LinearElastic.hpp>
+#include <spsph/kernels/CspmCorrection.hpp>
+#include <spsph/kernels/MomentumRate.hpp>
+#include <spsph/kernels/PositionUpdate.hpp>
+#include <spsph/kernels/VelocityGradient.hpp>
+#include <spsph/solver/Rk4.hpp>
+#include <spsph/solver/StandardSphSolver.hpp>
+
+#include <cmath>
+
+namespace {
+
+using spsph::Real;
+using Exec = spsph::DefaultExecSpace;
+using MS = Exec::memory_space;
+
+TEST(Rk4, OneStepOfLinearDecayIsTheFourthOrderPolynomial) {
+  // phi' = lambda phi: one classic RK4 step multiplies phi by 1 + z + z^2/2 + z^3/6 + z^4/24.
+  const Real lambda = -3.0, dt = 0.1, z = lambda * dt;
+  spsph::ScalarField<MS> phi("phi", 1), k("k", 1), acc("acc", 1), stage("stage", 1);
+  Kokkos::deep_copy(phi, 2.0);
+  Kokkos::deep_copy(stage, 2.0);
+  for (int s = 0; s < 4; ++s) {
+    auto stage_h = spsph::test::to_host(stage);
+    auto k_h = Kokkos::create_mirror_view(k);
+    k_h(0) = lambda * stage_h(0);
+    Kokkos::deep_copy(k, k_h);
+    const bool last = s == 3;
+    spsph::rk4::accumulate_stage(Exec(), phi, k, acc, stage, spsph::rk4::weight[s] * dt,
+                                 last ? 0.0 : spsph::rk4::stage_time[s + 1] * dt, s == 0, last);
+  }
+  const Real expected = 2.0 * (1 + z + z * z / 2 + z * z * z / 6 + z * z * z * z / 24);
+  EXPECT_NEAR(spsph::test::to_host(phi)(0), expected, 1e-15);
+}
+
+TEST(JaumannRate, MatchesEquation439InPlaneStrain) {
+  spsph::SymTensor s;
+  s.xx = 3, s.yy = -1, s.xy = 2, s.zz = 0.5;
+  const Real grad[2][2] = {{0.1, 0.7}, {-0.3, 0.2}};                // du_a/dx_b
+  const Real w_xy = 0.5 * (grad[0][1] - grad[1][0]), w_yx = -w_xy;  // Eq. (4.40)
+  const auto r = spsph::jaumann_rate<2>(s, grad);
+  EXPECT_DOUBLE_EQ(r.xx, 2 * s.xy * w_xy);
+  EXPECT_DOUBLE_EQ(r.yy, 2 * s.xy * w_yx);
+  EXPECT_DOUBLE_EQ(r.xy, s.xx * w_yx + s.yy * w_xy);
+  EXPECT_EQ(r.zz, 0.0);
+  // A pure rotation rotates the stress without changing its invariants.
+  const Real spin[2][2] = {{0, 1.0}, {-1.0, 0}};
+  const auto q = spsph::jaumann_rate<2>(s, spin);
+  EXPECT_NEAR(q.trace(), 0.0, 1e-15);
+  EXPECT_NEAR(s.contract(q), 0.0, 1e-14);  // d(s:s)/dt = 2 s : s_dot = 0
+}
+
+spsph::NodeSet<2, MS> block_2d(int n, Real dx, Real jitter) {
+  spsph::LatticeBlock<2> b;
+  b.count = {n, n};
+  b.spacing = dx;
+  b.density = 2000;
+  auto nodes = spsph::make_lattice_nodes<2, MS>(b);
+  if (jitter > 0) spsph::jitter_positions(nodes.position, jitter * dx, 5);
+  return nodes;
+}
+
+TEST(CspmCorrection, MakesLinearVelocityGradientsExactEverywhere) {
+  auto nodes = block_2d(12, 0.1, 0.15);
+  const spsph::CubicSplineKernel<2> w(0.12);
+  const Real A[2][2] = {{0.3, -0.2}, {0.5, 0.1}};
+  {
+    auto x = spsph::test::to_host(nodes.position);
+    auto u = Kokkos::create_mirror_view(nodes.velocity);
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+      for (int a = 0; a < 2; ++a) u(i, a) = 1.0 + A[a][0] * x(i, 0) + A[a][1] * x(i, 1);
+    Kokkos::deep_copy(nodes.velocity, u);
+  }
+  const auto list = spsph::find_neighbours(Exec(), nodes.position, nodes.position, w.support_radius());
+  spsph::TensorField<2, MS> correction("M", nodes.size()), raw("raw", nodes.size()), corrected("c", nodes.size());
+  spsph::compute_cspm_correction(Exec(), list, nodes.position, nodes.position, nodes.mass, nodes.density, w,
+                                 correction);
+  spsph::compute_velocity_gradient(Exec(), list, nodes.position, nodes.velocity, nodes.position, nodes.velocity,
+                                   nodes.mass, nodes.density, w, raw);
+  spsph::compute_velocity_gradient(Exec(), list, nodes.position, nodes.velocity, nodes.position, nodes.velocity,
+                                   nodes.mass, nodes.density, w, corrected, correction);
+  const auto r = spsph::test::to_host(raw), c = spsph::test::to_host(corrected);
+  double raw_error = 0;
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    for (int a = 0; a < 2; ++a)
+      for (int b = 0; b < 2; ++b) {
+        EXPECT_NEAR(c(i, a, b), A[a][b], 1e-12) << "node " << i;  // corners and edges included
+        raw_error = std::max(raw_error, std::abs(r(i, a, b) - A[a][b]));
+      }
+  EXPECT_GT(raw_error, 0.05);  // uncorrected: truncated support at the boundary
+}
+
+TEST(ArtificialViscosity, OnlyActsOnApproachingPairsAndDissipates) {
+  // Pi_ij >= 0 for approaching pairs, 0 when separating (Eq. (4.71)).
+  EXPECT_GT(spsph::artificial_viscosity(-1.0, 0.01, 0.1, 100, 2000, 2000, 1, 1), 0.0);
+  EXPECT_EQ(spsph::artificial_viscosity(+1.0, 0.01, 0.1, 100, 2000, 2000, 1, 1), 0.0);
+  // Two approaching nodes, no stress: the viscous force decelerates both (kinetic energy drops).
+  spsph::NodeSet<1, MS> nodes(2);
+  auto x = Kokkos::create_mirror_view(nodes.position);
+  auto u = Kokkos::create_mirror_view(nodes.velocity);
+  x(0, 0) = 0.0, x(1, 0) = 0.1, u(0, 0) = 1.0, u(1, 0) = -1.0;
+  Kokkos::deep_copy(nodes.position, x);
+  Kokkos::deep_copy(nodes.velocity, u);
+  Kokkos::deep_copy(nodes.mass, 1.0);
+  Kokkos::deep_copy(nodes.density, 1000.0);
+  const spsph::CubicSplineKernel<1> w(0.1);
+  const auto list = spsph::find_neighbours(Exec(), nodes.position, nodes.position, w.support_radius());
+  spsph::ComponentField<3, MS> stress("stress", 2);
+  spsph::VectorField<1, MS> acc("acc", 2);
+  spsph::MomentumParameters<1> params;
+  params.av_alpha = 1;
+  params.av_beta = 1;
+  params.sound_speed = 10;
+  params.smoothing_length = 0.1;
+  spsph::compute_momentum_rate(Exec(), list, nodes.position, nodes.velocity, nodes.mass, nodes.density, stress, w,
+                               params, spsph::TensorField<1, MS>(), acc);
+  const auto a = spsph::test::to_host(acc);
+  EXPECT_LT(a(0, 0), 0.0);  // node 0 moves right: pushed left
+  EXPECT_GT(a(1, 0), 0.0);
+  EXPECT_NEAR(a(0, 0), -a(1, 0), 1e-12);                  // equal and opposite
+  EXPECT_LT(u(0, 0) * a(0, 0) + u(1, 0) * a(1, 0), 0.0);  // dE_kin/dt < 0
+}
+
+TEST(PositionUpdate, XsphMovesWithTheSmoothedVelocityAndDisplacementAccumulates) {
+  auto nodes = block_2d(6, 0.1, 0.0);
+  auto u = Kokkos::create_mirror_view(nodes.velocity);
+  for (std::size_t i = 0; i < nodes.size(); ++i) u(i, 0) = (i == 14 ? 1.0 : 0.0), u(i, 1) = 0;
+  Kokkos::deep_copy(nodes.velocity, u);
+  const spsph::CubicSplineKernel<2> w(0.12);
+  const auto list = spsph::find_neighbours(Exec(), nodes.position, nodes.position, w.support_radius());
+  auto x0 = Kokkos::create_mirror(Kokkos::HostSpace(), nodes.position);  // a copy, not an alias
+  Kokkos::deep_copy(x0, nodes.position);
+  spsph::VectorField<2, MS> disp("disp", nodes.size()), scratch("scratch", nodes.size());
+  const Real dt = 0.01, eps = 0.5;
+  spsph::update_positions(Exec(), list, nodes.position, nodes.velocity, nodes.velocity, nodes.mass, nodes.density, w,
+                          dt, eps, true, disp, scratch);
+  const auto x1 = spsph::test::to_host(nodes.position);
+  const auto d = spsph::test::to_host(disp);
+  // The moving node is slowed by its resting neighbours: (1 - eps sum_j V_j W_ij) instead of 1.
+  const Real moved = x1(14, 0) - x0(14, 0);
+  EXPECT_LT(moved, dt * 1.0);
+  EXPECT_GT(moved, dt * 0.3);
+  // Its neighbours are dragged along; displacement equals the position change.
+  EXPECT_GT(x1(15, 0) - x0(15, 0), 0.0);
+  for (std::size_t i = 0; i < nodes.size(); ++i) EXPECT_NEAR(d(i, 0), x1(i, 0) - x0(i, 0), 1e-15);
+}
+
+TEST(StandardSphSolver, ContinuityDensityFollowsUniformExpansion) {
+  // u = e (x, y): div u = 2 e, so rho_dot = -2 e rho (Eq. (4.29)); CSPM makes the gradient exact.
+  // Discretely rho_dot_i = -rho_i sum_j (m_j / rho_j) (u_j - u_i) . grad W_ij: with a uniform density
+  // rho_i / rho_j = 1, so the rate stays -2 e rho_0 through the step and RK4 gives rho_0 (1 - 2 e dt).
+  auto nodes = block_2d(10, 0.1, 0.0);
+  const Real e = 1e-3;
+  {
+    auto x = spsph::test::to_host(nodes.position);
+    auto u = Kokkos::create_mirror_view(nodes.velocity);
+    for (std::size_t i = 0; i < nodes.size(); ++i) u(i, 0) = e * x(i, 0), u(i, 1) = e * x(i, 1);
+    Kokkos::deep_copy(nodes.velocity, u);
+  }
+  spsph::LinearElastic soft;
+  soft.young_modulus = 1.0;  // negligible stresses over one step
+  soft.poisson_ratio = 0.3;
+  spsph::StandardSphSettings<2> settings;
+  settings.dt = 1e-3;
+  settings.smoothing_length = 0.12;
+  settings.cspm = true;
+  settings.continuity_density = true;
+  settings.update_positions = false;
+  spsph::StandardSphSolver<2, spsph::LinearElastic, spsph::CubicSplineKernel<2>, Exec> solver(
+      nodes, soft, spsph::CubicSplineKernel<2>(0.12), settings, spsph::NodeConstraints<2, MS>());
+  solver.step();
+  const auto rho = spsph::test::to_host(solver.nodes().density);
+  for (std::size_t i = 0; i < nodes.size(); ++i) EXPECT_NEAR(rho(i), 2000.0 * (1 - 2 * e * 1e-3), 1e-9) << "node " << i;
+}
+
+}  // namespace
