@@ -72,9 +72,11 @@ void BM_StandardSphStagePairLoop(benchmark::State& state) {
   params.av_alpha = 0.1;
   params.sound_speed = 200;
   params.smoothing_length = h;
+  spsph::PairKernelCache<D, MS> pairs;
+  spsph::update_pair_kernel_cache(Exec(), list, nodes.position, nodes.position, w, pairs);
   for (auto _ : state) {
-    spsph::compute_standard_sph_rates(Exec(), list, nodes.position, nodes.velocity, nodes.mass, nodes.density, stress,
-                                      w, params, no_cspm, grad, acc);
+    spsph::compute_standard_sph_rates(Exec(), list, pairs, nodes.velocity, nodes.mass, nodes.density, stress, params,
+                                      no_cspm, grad, acc);
     Exec().fence();
   }
   state.counters["pairs_per_s"] =

@@ -60,11 +60,11 @@ KOKKOS_INLINE_FUNCTION Real artificial_viscosity(Real u_dot_x, Real r2, Real h, 
 /// Adds the contribution of neighbour j to the acceleration of node i: the stress term (symmetric
 /// form, or with CSPM the corrected difference form) and the artificial viscosity. si, sj are the
 /// in-plane stress blocks, `dw` is grad_i W_ij, `dwc` its CSPM-corrected version (= dw without
-/// CSPM), u_ij = u_i - u_j. Hot loop: one division per pair.
+/// CSPM), u_ij = u_i - u_j, x_ij = x_i - x_j, r2 = |x_ij|^2. Hot loop: one division per pair.
 template <int Dim>
 KOKKOS_INLINE_FUNCTION void accumulate_momentum_pair(const MomentumParameters<Dim>& params, const Real (&si)[Dim][Dim],
                                                      const Real (&sj)[Dim][Dim], Real rho_i, Real rho_j, Real mass_j,
-                                                     const Vec<Dim>& uij, const PairGeometry<Dim>& pair,
+                                                     const Vec<Dim>& uij, const Vec<Dim>& xij, Real r2,
                                                      const Vec<Dim>& dw, const Vec<Dim>& dwc, Real (&acc)[Dim]) {
   const Real inv_rho_j = 1 / rho_j;
   if (params.cspm) {
@@ -78,9 +78,9 @@ KOKKOS_INLINE_FUNCTION void accumulate_momentum_pair(const MomentumParameters<Di
   }
   if (params.av_alpha > 0 || params.av_beta > 0) {
     Real u_dot_x = 0;
-    for (int d = 0; d < Dim; ++d) u_dot_x += uij[d] * pair.xij[d];
-    const Real pi = artificial_viscosity(u_dot_x, pair.r * pair.r, params.smoothing_length, params.sound_speed, rho_i,
-                                         rho_j, params.av_alpha, params.av_beta);
+    for (int d = 0; d < Dim; ++d) u_dot_x += uij[d] * xij[d];
+    const Real pi = artificial_viscosity(u_dot_x, r2, params.smoothing_length, params.sound_speed, rho_i, rho_j,
+                                         params.av_alpha, params.av_beta);
     for (int a = 0; a < Dim; ++a) acc[a] -= mass_j * pi * dw[a];
   }
 }
@@ -114,8 +114,8 @@ void compute_momentum_rate(const ExecSpace& exec, const NeighbourList<MemorySpac
           Vec<Dim> uij;
           for (int d = 0; d < Dim; ++d) uij[d] = velocity(i, d) - velocity(j, d);
           load_stress_matrix<Dim>(stress, j, sj);
-          accumulate_momentum_pair<Dim>(params, si, sj, density(i), density(j), mass(j), uij, pair, dw,
-                                        corrected_gradient<Dim>(dw, cspm_correction, i), acc);
+          accumulate_momentum_pair<Dim>(params, si, sj, density(i), density(j), mass(j), uij, pair.xij, pair.r * pair.r,
+                                        dw, corrected_gradient<Dim>(dw, cspm_correction, i), acc);
         }
         finish_acceleration<Dim>(params, velocity, i, acc);
         for (int a = 0; a < Dim; ++a) acceleration(i, a) = acc[a];

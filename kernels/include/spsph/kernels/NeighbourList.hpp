@@ -133,6 +133,23 @@ NeighbourList<MemorySpace> build_neighbour_list(const ExecSpace& exec, const Vec
   return list;
 }
 
+/// Largest distance any particle has moved from `reference` (e.g. its position when the neighbour
+/// list was built): a list built with a skin s stays complete while this is below s / 2.
+template <class ExecSpace, int Dim, class MemorySpace>
+Real max_displacement(const ExecSpace& exec, const VectorField<Dim, MemorySpace>& position,
+                      const VectorField<Dim, MemorySpace>& reference) {
+  Real max_r2 = 0;
+  Kokkos::parallel_reduce(
+      "spsph::max_displacement", Kokkos::RangePolicy<ExecSpace>(exec, 0, position.extent(0)),
+      KOKKOS_LAMBDA(const std::size_t i, Real& m) {
+        Real r2 = 0;
+        for (int d = 0; d < Dim; ++d) r2 += (position(i, d) - reference(i, d)) * (position(i, d) - reference(i, d));
+        if (r2 > m) m = r2;
+      },
+      Kokkos::Max<Real>(max_r2));
+  return math::sqrt(max_r2);
+}
+
 /// Convenience: bin `sources` and query `targets` in one call.
 template <class ExecSpace, int Dim, class MemorySpace>
 NeighbourList<MemorySpace> find_neighbours(const ExecSpace& exec, const VectorField<Dim, MemorySpace>& targets,

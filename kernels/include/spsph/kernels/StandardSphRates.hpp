@@ -3,20 +3,22 @@
 // gradient (Eq. (4.18), for F_2) and the acceleration (Eq. (4.37) + AV + forces, F_1). Both depend
 // only on the stage state (u_s, sigma_s), so one traversal serves both: the positions, distance,
 // kernel gradient and CSPM correction of each pair are evaluated once instead of twice. The terms
-// are the same device functions as in VelocityGradient.hpp and MomentumRate.hpp.
+// are the same device functions as in VelocityGradient.hpp and MomentumRate.hpp. Pair geometry and
+// kernel gradients come from a PairKernelCache filled once per step.
 
 #include <spsph/kernels/MomentumRate.hpp>
+#include <spsph/kernels/PairKernelCache.hpp>
 #include <spsph/kernels/VelocityGradient.hpp>
 
 namespace spsph {
 
-template <class ExecSpace, int Dim, class MemorySpace, class Kernel, class StressView>
+template <class ExecSpace, int Dim, class MemorySpace, class StressView>
 void compute_standard_sph_rates(const ExecSpace& exec, const NeighbourList<MemorySpace>& list,
-                                const VectorField<Dim, MemorySpace>& position,
-                                const nondeduced_t<VectorField<Dim, MemorySpace>>& velocity,
+                                const PairKernelCache<Dim, MemorySpace>& pairs,
+                                const VectorField<Dim, MemorySpace>& velocity,
                                 const nondeduced_t<ScalarField<MemorySpace>>& mass,
                                 const nondeduced_t<ScalarField<MemorySpace>>& density, const StressView& stress,
-                                const Kernel& kernel, const MomentumParameters<Dim>& params,
+                                const MomentumParameters<Dim>& params,
                                 const nondeduced_t<TensorField<Dim, MemorySpace>>& cspm_correction,
                                 const nondeduced_t<TensorField<Dim, MemorySpace>>& velocity_gradient,
                                 const nondeduced_t<VectorField<Dim, MemorySpace>>& acceleration) {
@@ -31,8 +33,13 @@ void compute_standard_sph_rates(const ExecSpace& exec, const NeighbourList<Memor
         for (int k = list.begin(i); k < list.end(i); ++k) {
           const int j = list.neighbour(k);
           if (j == i) continue;  // no contribution: grad W(0) = 0 and u_i - u_i = 0
-          const auto pair = pair_geometry<Dim>(position, i, position, j);
-          const auto dw = kernel.gradient(pair.xij, pair.r);
+          Vec<Dim> xij, dw;
+          Real r2 = 0;
+          for (int d = 0; d < Dim; ++d) {
+            xij[d] = pairs.xij(k, d);
+            dw[d] = pairs.grad_w(k, d);
+            r2 += xij[d] * xij[d];
+          }
           const auto dwc = corrected_gradient<Dim>(dw, cspm_correction, i);
           const Real rho_j = density(j), m_j = mass(j);
           Vec<Dim> uij, uji;
@@ -42,7 +49,7 @@ void compute_standard_sph_rates(const ExecSpace& exec, const NeighbourList<Memor
           }
           accumulate_velocity_gradient_pair<Dim>(m_j / rho_j, uji, dwc, grad);
           load_stress_matrix<Dim>(stress, j, sj);
-          accumulate_momentum_pair<Dim>(params, si, sj, rho_i, rho_j, m_j, uij, pair, dw, dwc, acc);
+          accumulate_momentum_pair<Dim>(params, si, sj, rho_i, rho_j, m_j, uij, xij, r2, dw, dwc, acc);
         }
         finish_acceleration<Dim>(params, velocity, i, acc);
         for (int a = 0; a < Dim; ++a) {

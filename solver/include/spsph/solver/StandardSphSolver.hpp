@@ -36,6 +36,10 @@ struct StandardSphSettings {
   bool continuity_density = false;  // else constant density
   bool update_positions = true;
   Real xsph_epsilon = 0;
+  /// Verlet skin, as a fraction of the kernel support: the neighbour list holds pairs up to
+  /// (1 + skin) x support and is rebuilt only once some node has moved skin x support / 2 since
+  /// the last build (pairs beyond the support contribute exactly zero).
+  Real neighbour_skin = 0.1;
 };
 
 template <int Dim, class Material, class Kernel, class ExecSpace = DefaultExecSpace>
@@ -71,7 +75,8 @@ class StandardSphSolver {
     velocity_gradient_ = TensorField<Dim, memory_space>("nodes.velocity_gradient", n);
     if (settings.cspm) cspm_ = TensorField<Dim, memory_space>("nodes.cspm_inverse", n);
     apply_node_constraints(exec_, constraints_, nodes_.velocity, stress_);
-    rebuild_neighbours();
+    position_at_build_ = Vector("nodes.position_at_list_build", n);
+    refresh_neighbours(true);
   }
 
   /// Sets the initial stress (e.g. a geostatic state) before the first step.
@@ -113,7 +118,7 @@ class StandardSphSolver {
     time_ = static_cast<Real>(steps_) * dt;  // not a running sum: no drift over 1e5 steps
     update_positions(exec_, list_, nodes_.position, nodes_.velocity, u_old_, nodes_.mass, nodes_.density, kernel_, dt,
                      settings_.xsph_epsilon, settings_.update_positions, displacement_, displacement_scratch_);
-    if (settings_.update_positions) rebuild_neighbours();
+    if (settings_.update_positions) refresh_neighbours(false);
     exec_.fence();
   }
 
@@ -126,13 +131,24 @@ class StandardSphSolver {
   /// Displacement since t = 0, accumulated also when positions are not updated.
   const Vector& displacement() const { return displacement_; }
   const NeighbourList<memory_space>& neighbours() const { return list_; }
+  /// How often the neighbour list was rebuilt (once at construction, then when the skin ran out).
+  long neighbour_list_builds() const { return list_builds_; }
   const StandardSphSettings<Dim>& settings() const { return settings_; }
   Real sound_speed() const { return sound_speed_; }
 
  private:
-  void rebuild_neighbours() {
-    const auto grid = build_cell_grid(exec_, nodes_.position, kernel_.support_radius());
-    update_neighbour_list(exec_, list_, nodes_.position, grid, kernel_.support_radius(), SelfPairs::Include);
+  /// After the positions moved: rebuild the list if the skin is used up (or `force`), then refresh
+  /// everything that depends on the positions (pair kernel data, CSPM matrices).
+  void refresh_neighbours(bool force) {
+    const Real support = kernel_.support_radius();
+    const Real skin = settings_.update_positions ? settings_.neighbour_skin * support : Real(0);
+    if (force || 2 * max_displacement(exec_, nodes_.position, position_at_build_) > skin) {
+      const auto grid = build_cell_grid(exec_, nodes_.position, support + skin);
+      update_neighbour_list(exec_, list_, nodes_.position, grid, support + skin, SelfPairs::Include);
+      Kokkos::deep_copy(exec_, position_at_build_, nodes_.position);
+      ++list_builds_;
+    }
+    update_pair_kernel_cache(exec_, list_, nodes_.position, nodes_.position, kernel_, pairs_);
     if (settings_.cspm)
       compute_cspm_correction(exec_, list_, nodes_.position, nodes_.position, nodes_.mass, nodes_.density, kernel_,
                               cspm_);
@@ -154,8 +170,8 @@ class StandardSphSolver {
     params.cspm = settings_.cspm;
     const Real ramp = settings_.gravity_ramp_time > 0 ? math::min(Real(1), t / settings_.gravity_ramp_time) : Real(1);
     for (int d = 0; d < Dim; ++d) params.body_force[d] = ramp * settings_.gravity[d];
-    compute_standard_sph_rates(exec_, list_, nodes_.position, u_stage_, nodes_.mass, density, s_stage_, kernel_, params,
-                               cspm_, velocity_gradient_, u_rate_);
+    compute_standard_sph_rates(exec_, list_, pairs_, u_stage_, nodes_.mass, density, s_stage_, params, cspm_,
+                               velocity_gradient_, u_rate_);
     compute_stress_rate<ExecSpace, Dim, memory_space>(exec_, velocity_gradient_, s_stage_, e_stage_, density, material_,
                                                       t, s_rate_, e_rate_, r_rate_);
   }
@@ -167,6 +183,9 @@ class StandardSphSolver {
   StandardSphSettings<Dim> settings_;
   NodeConstraints<Dim, memory_space> constraints_;
   NeighbourList<memory_space> list_;
+  PairKernelCache<Dim, memory_space> pairs_;  // x_ij, grad W_ij of list_, refreshed every step
+  Vector position_at_build_;
+  long list_builds_ = 0;
   Stress stress_;
   Scalar plastic_strain_;
   Vector initial_position_;
