@@ -252,13 +252,10 @@ RunResult run_standard(const io::CaseConfig& config, const RunOptions& options, 
   const auto host_nodes = build_nodes<Dim>(config);
   std::vector<std::size_t> group_sizes;
   auto constraints = build_constraints<Dim>(config, host_nodes, group_sizes);
-  NodeSet<Dim, MS> nodes(host_nodes.size());
-  Kokkos::deep_copy(nodes.position, host_nodes.position);
-  Kokkos::deep_copy(nodes.velocity, host_nodes.velocity);
-  Kokkos::deep_copy(nodes.mass, host_nodes.mass);
-  Kokkos::deep_copy(nodes.density, host_nodes.density);
-  Kokkos::deep_copy(nodes.flags, host_nodes.flags);
-  Kokkos::deep_copy(nodes.group, host_nodes.group);
+  if (log)
+    for (std::size_t g = 0; g < group_sizes.size(); ++g)
+      *log << "boundary " << config.boundaries[g].name << ": " << group_sizes[g] << " nodes\n";
+  const auto nodes = copy_nodes_to<MS>(host_nodes);
 
   StandardSphSettings<Dim> settings;
   settings.dt = case_time_step(config);
@@ -341,7 +338,9 @@ RunResult run_standard(const io::CaseConfig& config, const RunOptions& options, 
   if (log)
     *log << "case " << config.name << ": " << host_nodes.size() << " nodes, " << Dim << "D, "
          << io::to_string(config.material.model) << ", standard_sph, dt = " << dt << " s, " << total_steps
-         << " steps to t = " << end_time << " s, on " << Exec::name() << " (" << Exec().concurrency() << " threads)\n";
+         << " steps to t = " << std::min(end_time, total_steps * dt)
+         << (total_steps < steps_to_end ? " s (--max-steps)" : " s") << ", on " << Exec::name() << " ("
+         << Exec().concurrency() << " threads)\n";
 
   write_frame();
   write_probes();

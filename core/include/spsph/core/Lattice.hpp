@@ -91,14 +91,7 @@ NodeSet<Dim, MemorySpace> make_lattice_nodes(const LatticeBlock<Dim>& block, con
   block.validate();
   NodeSet<Dim, Kokkos::HostSpace> host(block.size(), label);
   fill_lattice_block(host, 0, block);
-  NodeSet<Dim, MemorySpace> nodes(block.size(), label);
-  Kokkos::deep_copy(nodes.position, host.position);
-  Kokkos::deep_copy(nodes.velocity, host.velocity);
-  Kokkos::deep_copy(nodes.mass, host.mass);
-  Kokkos::deep_copy(nodes.density, host.density);
-  Kokkos::deep_copy(nodes.flags, host.flags);
-  Kokkos::deep_copy(nodes.group, host.group);
-  return nodes;
+  return copy_nodes_to<MemorySpace>(host, label);
 }
 
 /// Displaces every position by a uniform random amount in [-amplitude, amplitude] per component.

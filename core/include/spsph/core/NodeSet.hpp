@@ -41,4 +41,17 @@ struct NodeSet {
   std::size_t size() const { return position.extent(0); }
 };
 
+/// The same nodes in another memory space (e.g. a host-built set moved to the device).
+template <class MemorySpace, int Dim, class SourceSpace>
+NodeSet<Dim, MemorySpace> copy_nodes_to(const NodeSet<Dim, SourceSpace>& source, const std::string& label = "nodes") {
+  NodeSet<Dim, MemorySpace> nodes(source.size(), label);
+  Kokkos::deep_copy(nodes.position, source.position);
+  Kokkos::deep_copy(nodes.velocity, source.velocity);
+  Kokkos::deep_copy(nodes.mass, source.mass);
+  Kokkos::deep_copy(nodes.density, source.density);
+  Kokkos::deep_copy(nodes.flags, source.flags);
+  Kokkos::deep_copy(nodes.group, source.group);
+  return nodes;
+}
+
 }  // namespace spsph
