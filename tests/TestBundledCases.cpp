@@ -152,6 +152,7 @@ TEST(BundledCases, ViscoplasticSlopeFailureTimeAndFactorOfStability) {
   EXPECT_GT(t_fail, 5.0);
   EXPECT_LT(t_fail, 6.5);
   EXPECT_NEAR(fos, 0.25, 0.03);
+  EXPECT_NEAR(metric(run.result.summary, "probe.eps_p_x1_y10.strength_at_first_yield"), (1 - 0.1 * t_fail) * 2e5, 1e-6);
   // Plastic strain starts at the toe (bottom right) well before it reaches the crest.
   EXPECT_LT(metric(run.result.summary, "probe.eps_p_x10_y0p5.first_nonzero_time"), t_fail);
 }

@@ -426,6 +426,13 @@ RunResult run_standard(const io::CaseConfig& config, const RunOptions& options, 
     summary.metrics.push_back({key + "min", probe_min[p]});
     summary.metrics.push_back({key + "max", probe_max[p]});
     summary.metrics.push_back({key + "first_nonzero_time", probe_first_nonzero[p]});
+    // With a time-reduced strength (Eq. (5.1)), the strength when plastic flow reached an eps_p
+    // probe: Y_failure of the factor of stability FoS = Y_failure / (sqrt(3) rho g H), Eq. (5.2).
+    const auto& mat = config.material;
+    if (config.probes[p].field == "eps_p" && mat.model == io::MaterialModel::PerzynaVonMises &&
+        mat.strength_reduction_rate > 0 && !std::isnan(probe_first_nonzero[p]))
+      summary.metrics.push_back({key + "strength_at_first_yield",
+                                 (1 - mat.strength_reduction_rate * probe_first_nonzero[p]) * mat.yield_stress});
   }
   io::write_summary_json(options.output_directory / "summary.json", summary);
   if (log) {
