@@ -1,0 +1,91 @@
+#pragma once
+// Stress-Particle SPH rates (Section 4.9):
+//   nodes:         du_i/dt = sum_{j in stress-points} m_j (sigma_i / rho_i^2 + sigma_j / rho_j^2) . grad W_ij
+//                            - sum_{k in nodes} m_k Pi_ik grad W_ik + b - mu_d u_i          Eq. (4.152)
+//   stress-points: velocity gradient from the nodes, Eq. (4.153) (VelocityGradient.hpp), then the
+//                  constitutive rate (StressRate.hpp).
+// sigma_i on a node is the stress interpolated from the stress-points (Eq. (4.151)); the artificial
+// viscosity acts between nodes, which carry the velocity. Terms are the device functions of
+// MomentumRate.hpp.
+
+#include <spsph/kernels/MomentumRate.hpp>
+
+namespace spsph {
+
+/// `node_stress` holds the stress interpolated onto the nodes; `to_stress_points` lists each node's
+/// stress-point neighbours, `to_nodes` its node neighbours (only read when AV is on).
+template <class ExecSpace, int Dim, class MemorySpace, class Kernel, class StressView>
+void compute_stress_particle_node_rates(
+    const ExecSpace& exec, const NeighbourList<MemorySpace>& to_stress_points,
+    const NeighbourList<MemorySpace>& to_nodes, const VectorField<Dim, MemorySpace>& node_position,
+    const nondeduced_t<VectorField<Dim, MemorySpace>>& node_velocity,
+    const nondeduced_t<ScalarField<MemorySpace>>& node_mass, const nondeduced_t<ScalarField<MemorySpace>>& node_density,
+    const StressView& node_stress, const nondeduced_t<VectorField<Dim, MemorySpace>>& sp_position,
+    const nondeduced_t<ScalarField<MemorySpace>>& sp_mass, const nondeduced_t<ScalarField<MemorySpace>>& sp_density,
+    const StressView& sp_stress, const Kernel& kernel, const MomentumParameters<Dim>& params,
+    const nondeduced_t<VectorField<Dim, MemorySpace>>& acceleration) {
+  MomentumParameters<Dim> stress_only = params;  // the stress term alone over node-stress-point pairs
+  stress_only.av_alpha = stress_only.av_beta = 0;
+  stress_only.cspm = false;
+  MomentumParameters<Dim> viscosity_only = params;  // AV alone over node-node pairs (zero stresses)
+  viscosity_only.cspm = false;
+  const bool use_av = params.av_alpha > 0 || params.av_beta > 0;
+  Kokkos::parallel_for(
+      "spsph::stress_particle_node_rates", Kokkos::RangePolicy<ExecSpace>(exec, 0, node_position.extent(0)),
+      KOKKOS_LAMBDA(const int i) {
+        Real si[Dim][Dim], sj[Dim][Dim], zero[Dim][Dim] = {};
+        load_stress_matrix<Dim>(node_stress, i, si);
+        const Real rho_i = node_density(i);
+        Real acc[Dim] = {};
+        Vec<Dim> none{};
+        for (int k = to_stress_points.begin(i); k < to_stress_points.end(i); ++k) {
+          const int j = to_stress_points.neighbour(k);
+          const auto pair = pair_geometry<Dim>(node_position, i, sp_position, j);
+          const auto dw = kernel.gradient(pair.xij, pair.r);
+          load_stress_matrix<Dim>(sp_stress, j, sj);
+          accumulate_momentum_pair<Dim>(stress_only, si, sj, rho_i, sp_density(j), sp_mass(j), none, pair.xij,
+                                        pair.r * pair.r, dw, dw, acc);
+        }
+        if (use_av)
+          for (int k = to_nodes.begin(i); k < to_nodes.end(i); ++k) {
+            const int j = to_nodes.neighbour(k);
+            if (j == i) continue;
+            const auto pair = pair_geometry<Dim>(node_position, i, node_position, j);
+            const auto dw = kernel.gradient(pair.xij, pair.r);
+            Vec<Dim> uij;
+            for (int d = 0; d < Dim; ++d) uij[d] = node_velocity(i, d) - node_velocity(j, d);
+            accumulate_momentum_pair<Dim>(viscosity_only, zero, zero, rho_i, node_density(j), node_mass(j), uij,
+                                          pair.xij, pair.r * pair.r, dw, dw, acc);
+          }
+        finish_acceleration<Dim>(params, node_velocity, i, acc);
+        for (int a = 0; a < Dim; ++a) acceleration(i, a) = acc[a];
+      });
+}
+
+/// Owner-average transfer of the outside approach (Dyka's 1D scheme, Section 5.2): each
+/// stress-point takes its owner node's velocity, and each node the mean stress of the stress-points
+/// it owns (Eqs. (4.123)-(4.124) with the owner as the only "surrounding" particle).
+template <class ExecSpace, int Dim, class MemorySpace, class StressView>
+void transfer_by_owner(const ExecSpace& exec, const IndexField<MemorySpace>& owner, int points_per_node,
+                       const VectorField<Dim, MemorySpace>& node_velocity,
+                       const nondeduced_t<VectorField<Dim, MemorySpace>>& sp_velocity, const StressView& sp_stress,
+                       const StressView& node_stress) {
+  const int ncomp = static_cast<int>(sp_stress.extent(1));
+  Kokkos::parallel_for(
+      "spsph::owner_velocity", Kokkos::RangePolicy<ExecSpace>(exec, 0, sp_velocity.extent(0)),
+      KOKKOS_LAMBDA(const int j) {
+        for (int d = 0; d < Dim; ++d) sp_velocity(j, d) = node_velocity(owner(j), d);
+      });
+  // Outside layouts number a node's stress-points contiguously: node i owns i*n .. i*n + n - 1.
+  Kokkos::parallel_for(
+      "spsph::owner_stress", Kokkos::RangePolicy<ExecSpace>(exec, 0, node_stress.extent(0)),
+      KOKKOS_LAMBDA(const int i) {
+        for (int c = 0; c < ncomp; ++c) {
+          Real sum = 0;
+          for (int k = 0; k < points_per_node; ++k) sum += sp_stress(i * points_per_node + k, c);
+          node_stress(i, c) = sum / points_per_node;
+        }
+      });
+}
+
+}  // namespace spsph

@@ -1,0 +1,171 @@
+#pragma once
+// Stress-Particle SPH (Section 4.8-4.9): velocity on the nodes, stress on a second set of
+// stress-points. Per RK4 stage (L1717-1769 order):
+//   1. velocity node -> stress-point and stress stress-point -> node (Shepard, Eqs. (4.150)-(4.151),
+//      or the owner average of the outside approach, Eqs. (4.123)-(4.124));
+//   2. node velocity constraints and the stress return on the stress-points;
+//   3. stress divergence on the nodes (4.152) with AV between nodes, body force, damping;
+//   4. velocity gradient on the stress-points (4.153), then Jaumann + material rate there;
+//   5. stage update of u (nodes) and sigma, eps_p (stress-points).
+// Positions are held fixed (the small-displacement cases of Chapter 5); stress-point motion is the
+// next part of issue 4.
+
+#include <spsph/core/NodeSet.hpp>
+#include <spsph/core/StressPointSet.hpp>
+#include <spsph/kernels/NeighbourList.hpp>
+#include <spsph/kernels/NodeConstraints.hpp>
+#include <spsph/kernels/ShepardInterpolation.hpp>
+#include <spsph/kernels/StressParticleRates.hpp>
+#include <spsph/kernels/StressRate.hpp>
+#include <spsph/kernels/VelocityGradient.hpp>
+#include <spsph/solver/Rk4.hpp>
+
+#include <stdexcept>
+
+namespace spsph {
+
+enum class NodeStressPointTransfer {
+  Shepard,       // SPH-CSPM interpolation, Eqs. (4.125)-(4.126) (the thesis's default from 5.4 on)
+  OwnerAverage,  // outside approach: owner's velocity, mean of owned stresses (Dyka 1995 in 1D)
+};
+
+template <int Dim>
+struct StressParticleSettings {
+  Real dt = 0;
+  Real smoothing_length = 0;
+  Real av_alpha = 0, av_beta = 0;
+  Real damping = 0;
+  Vec<Dim> gravity{};
+  Real gravity_ramp_time = 0;
+  NodeStressPointTransfer transfer = NodeStressPointTransfer::Shepard;
+  int points_per_node = 0;  // OwnerAverage: stress-points owned by each node
+};
+
+template <int Dim, class Material, class Kernel, class ExecSpace = DefaultExecSpace>
+class StressParticleSolver {
+ public:
+  using memory_space = typename ExecSpace::memory_space;
+  using Stress = ComponentField<StressLayout<Dim>::count, memory_space>;
+  using Vector = VectorField<Dim, memory_space>;
+  using Scalar = ScalarField<memory_space>;
+
+  StressParticleSolver(NodeSet<Dim, memory_space> nodes, StressPointSet<Dim, memory_space> points,
+                       const Material& material, const Kernel& kernel, const StressParticleSettings<Dim>& settings,
+                       NodeConstraints<Dim, memory_space> constraints)
+      : nodes_(nodes),
+        points_(points),
+        material_(material),
+        kernel_(kernel),
+        settings_(settings),
+        constraints_(constraints) {
+    if (!(settings.dt > 0)) throw std::invalid_argument("StressParticleSolver: dt must be > 0");
+    if (settings.transfer == NodeStressPointTransfer::OwnerAverage &&
+        (settings.points_per_node < 1 || points.size() != nodes.size() * settings.points_per_node))
+      throw std::invalid_argument("StressParticleSolver: owner averaging needs points_per_node stress-points per node");
+    const std::size_t n = nodes.size(), m = points.size();
+    node_stress_ = Stress("nodes.interpolated_stress", n);
+    u_stage_ = Vector("rk4.u_stage", n), u_acc_ = Vector("rk4.u_acc", n), u_rate_ = Vector("rk4.u_rate", n);
+    s_stage_ = Stress("rk4.s_stage", m), s_acc_ = Stress("rk4.s_acc", m), s_rate_ = Stress("rk4.s_rate", m);
+    e_stage_ = Scalar("rk4.e_stage", m), e_acc_ = Scalar("rk4.e_acc", m), e_rate_ = Scalar("rk4.e_rate", m);
+    r_rate_ = Scalar("rk4.r_rate", m);
+    sp_velocity_gradient_ = TensorField<Dim, memory_space>("stress_points.velocity_gradient", m);
+    const Real radius = kernel.support_radius();
+    const auto node_grid = build_cell_grid(exec_, nodes_.position, radius);
+    const auto point_grid = build_cell_grid(exec_, points_.position, radius);
+    node_to_points_ = build_neighbour_list(exec_, nodes_.position, point_grid, radius);
+    point_to_nodes_ = build_neighbour_list(exec_, points_.position, node_grid, radius);
+    node_to_nodes_ = build_neighbour_list(exec_, nodes_.position, node_grid, radius);
+    if (m > 0) {
+      auto rho0 = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Kokkos::subview(points_.density, 0));
+      sound_speed_ = material_.sound_speed(rho0());
+    }
+    apply_node_constraints(exec_, constraints_, nodes_.velocity, node_stress_);
+    transfer(nodes_.velocity, points_.stress);
+  }
+
+  void step() {
+    Kokkos::deep_copy(exec_, u_stage_, nodes_.velocity);
+    Kokkos::deep_copy(exec_, s_stage_, points_.stress);
+    Kokkos::deep_copy(exec_, e_stage_, points_.plastic_strain);
+    const Real dt = settings_.dt;
+    for (int s = 0; s < 4; ++s) {
+      evaluate_rates(time_ + rk4::stage_time[s] * dt);
+      const bool last = s == 3;
+      const Real next = last ? 0 : rk4::stage_time[s + 1] * dt;
+      const Real w = rk4::weight[s] * dt;
+      rk4::accumulate_stage(exec_, nodes_.velocity, u_rate_, u_acc_, u_stage_, w, next, s == 0, last);
+      rk4::accumulate_stage(exec_, points_.stress, s_rate_, s_acc_, s_stage_, w, next, s == 0, last);
+      rk4::accumulate_stage(exec_, points_.plastic_strain, e_rate_, e_acc_, e_stage_, w, next, s == 0, last);
+      const Real t_next = last ? time_ + dt : time_ + next;
+      const auto& u = last ? nodes_.velocity : u_stage_;
+      const auto& sigma = last ? points_.stress : s_stage_;
+      const auto& eps = last ? points_.plastic_strain : e_stage_;
+      apply_node_constraints(exec_, constraints_, u, node_stress_);
+      return_stresses_to_yield_surface<ExecSpace, Dim, memory_space>(exec_, sigma, eps, material_, t_next);
+    }
+    ++steps_;
+    time_ = static_cast<Real>(steps_) * dt;
+    transfer(nodes_.velocity, points_.stress);  // keep the interpolated fields current for output
+    exec_.fence();
+  }
+
+  Real time() const { return time_; }
+  long steps() const { return steps_; }
+  const NodeSet<Dim, memory_space>& nodes() const { return nodes_; }
+  const StressPointSet<Dim, memory_space>& stress_points() const { return points_; }
+  /// Stress interpolated onto the nodes at the current state.
+  const Stress& node_stress() const { return node_stress_; }
+  Real sound_speed() const { return sound_speed_; }
+
+ private:
+  /// Step 1 of a stage: node velocities -> stress-points, stress-point stresses -> nodes.
+  void transfer(const Vector& node_velocity, const Stress& sp_stress) {
+    if (settings_.transfer == NodeStressPointTransfer::OwnerAverage) {
+      transfer_by_owner(exec_, points_.owner, settings_.points_per_node, node_velocity, points_.velocity, sp_stress,
+                        node_stress_);
+      return;
+    }
+    shepard_interpolate(exec_, point_to_nodes_, points_.position, nodes_.position, nodes_.mass, nodes_.density, kernel_,
+                        node_velocity, points_.velocity);
+    shepard_interpolate(exec_, node_to_points_, nodes_.position, points_.position, points_.mass, points_.density,
+                        kernel_, sp_stress, node_stress_);
+  }
+
+  void evaluate_rates(Real t) {
+    transfer(u_stage_, s_stage_);
+    MomentumParameters<Dim> params;
+    params.av_alpha = settings_.av_alpha;
+    params.av_beta = settings_.av_beta;
+    params.sound_speed = sound_speed_;
+    params.smoothing_length = settings_.smoothing_length;
+    params.damping = settings_.damping;
+    const Real ramp = settings_.gravity_ramp_time > 0 ? math::min(Real(1), t / settings_.gravity_ramp_time) : Real(1);
+    for (int d = 0; d < Dim; ++d) params.body_force[d] = ramp * settings_.gravity[d];
+    compute_stress_particle_node_rates(exec_, node_to_points_, node_to_nodes_, nodes_.position, u_stage_, nodes_.mass,
+                                       nodes_.density, node_stress_, points_.position, points_.mass, points_.density,
+                                       s_stage_, kernel_, params, u_rate_);
+    compute_velocity_gradient(exec_, point_to_nodes_, points_.position, points_.velocity, nodes_.position, u_stage_,
+                              nodes_.mass, nodes_.density, kernel_, sp_velocity_gradient_);
+    compute_stress_rate<ExecSpace, Dim, memory_space>(exec_, sp_velocity_gradient_, s_stage_, e_stage_, points_.density,
+                                                      material_, t, s_rate_, e_rate_, r_rate_);
+  }
+
+  ExecSpace exec_;
+  NodeSet<Dim, memory_space> nodes_;
+  StressPointSet<Dim, memory_space> points_;
+  Material material_;
+  Kernel kernel_;
+  StressParticleSettings<Dim> settings_;
+  NodeConstraints<Dim, memory_space> constraints_;
+  NeighbourList<memory_space> node_to_points_, point_to_nodes_, node_to_nodes_;
+  Stress node_stress_;
+  Vector u_stage_, u_acc_, u_rate_;
+  Stress s_stage_, s_acc_, s_rate_;
+  Scalar e_stage_, e_acc_, e_rate_, r_rate_;
+  TensorField<Dim, memory_space> sp_velocity_gradient_;
+  Real sound_speed_ = 0;
+  Real time_ = 0;
+  long steps_ = 0;
+};
+
+}  // namespace spsph
