@@ -5,9 +5,28 @@
 // sign change, velocity without):
 //   v(x, t) = [V(x - ct) + V(x + ct)] / 2,   sigma(x, t) = rho c [V(x + ct) - V(x - ct)] / 2.
 
+#include <spsph/core/Lattice.hpp>
+
 #include <cmath>
 
 namespace spsph::test {
+
+constexpr double dyka_bar_length = 0.1333;  // [m], steel: E = 200 GPa, rho = 7833 kg/m^3
+
+/// The bar's n nodes (node-centred lattice over [0, L]) with the left quarter at -5 m/s.
+template <class MemorySpace>
+NodeSet<1, MemorySpace> dyka_bar_nodes(int n) {
+  LatticeBlock<1> block;
+  block.count = {n};
+  block.spacing = dyka_bar_length / (n - 1);
+  block.density = 7833;
+  auto nodes = make_lattice_nodes<1, MemorySpace>(block);
+  auto u = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), nodes.velocity);
+  auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), nodes.position);
+  for (int i = 0; i < n; ++i) u(i, 0) = x(i, 0) <= dyka_bar_length / 4 + 1e-12 ? -5.0 : 0.0;
+  Kokkos::deep_copy(nodes.velocity, u);
+  return nodes;
+}
 
 struct BarAnalytic {
   double length, v0, rho, c;

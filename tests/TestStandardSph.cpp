@@ -27,18 +27,8 @@ struct BarRun {
 /// 81-node steel bar of Dyka et al. (1997): dx = 1.66625 mm, h = dx, dt = 0.25 us.
 BarRun run_bar(double av_alpha, double av_beta, double end_time) {
   const int n = 81;
-  const double length = 0.1333, dx = length / (n - 1);
-  spsph::LatticeBlock<1> block;
-  block.count = {n};
-  block.spacing = dx;
-  block.density = 7833;
-  auto nodes = spsph::make_lattice_nodes<1, MS>(block);
-  {
-    auto u = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), nodes.velocity);
-    auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), nodes.position);
-    for (int i = 0; i < n; ++i) u(i, 0) = x(i, 0) <= length / 4 + 1e-12 ? -5.0 : 0.0;
-    Kokkos::deep_copy(nodes.velocity, u);
-  }
+  const double dx = spsph::test::dyka_bar_length / (n - 1);
+  const auto nodes = spsph::test::dyka_bar_nodes<MS>(n);
   spsph::LinearElastic steel;
   steel.young_modulus = 200e9;
   spsph::StandardSphSettings<1> settings;

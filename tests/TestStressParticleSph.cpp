@@ -31,18 +31,7 @@ using MS = Exec::memory_space;
 constexpr double bar_length = 0.1333;
 const spsph::test::BarAnalytic steel_bar{bar_length, -5.0, 7833, std::sqrt(200e9 / 7833)};
 
-spsph::NodeSet<1, MS> bar_nodes(int n) {
-  spsph::LatticeBlock<1> block;
-  block.count = {n};
-  block.spacing = bar_length / (n - 1);
-  block.density = 7833;
-  auto nodes = spsph::make_lattice_nodes<1, MS>(block);
-  auto u = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), nodes.velocity);
-  auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), nodes.position);
-  for (int i = 0; i < n; ++i) u(i, 0) = x(i, 0) <= bar_length / 4 + 1e-12 ? -5.0 : 0.0;
-  Kokkos::deep_copy(nodes.velocity, u);
-  return nodes;
-}
+spsph::NodeSet<1, MS> bar_nodes(int n) { return spsph::test::dyka_bar_nodes<MS>(n); }
 
 struct History {
   std::vector<double> time, u0;

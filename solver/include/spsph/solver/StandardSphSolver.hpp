@@ -19,6 +19,7 @@
 #include <spsph/kernels/StressRate.hpp>
 #include <spsph/kernels/VelocityGradient.hpp>
 #include <spsph/solver/Rk4.hpp>
+#include <spsph/solver/StageParameters.hpp>
 
 #include <stdexcept>
 
@@ -157,19 +158,8 @@ class StandardSphSolver {
   /// Rates of the stage state (u_stage_, s_stage_, e_stage_, r_stage_) at time t.
   void evaluate_rates(Real t) {
     const Scalar density = settings_.continuity_density ? r_stage_ : nodes_.density;
-    compute_velocity_gradient(exec_, list_, nodes_.position, u_stage_, nodes_.position, u_stage_, nodes_.mass, density,
-                              kernel_, velocity_gradient_, cspm_);
-    compute_stress_rate<ExecSpace, Dim, memory_space>(exec_, velocity_gradient_, s_stage_, e_stage_, density, material_,
-                                                      t, s_rate_, e_rate_, r_rate_);
-    MomentumParameters<Dim> params;
-    params.av_alpha = settings_.av_alpha;
-    params.av_beta = settings_.av_beta;
-    params.sound_speed = sound_speed_;
-    params.smoothing_length = settings_.smoothing_length;
-    params.damping = settings_.damping;
+    MomentumParameters<Dim> params = stage_momentum_parameters<Dim>(settings_, sound_speed_, t);
     params.cspm = settings_.cspm;
-    const Real ramp = settings_.gravity_ramp_time > 0 ? math::min(Real(1), t / settings_.gravity_ramp_time) : Real(1);
-    for (int d = 0; d < Dim; ++d) params.body_force[d] = ramp * settings_.gravity[d];
     compute_standard_sph_rates(exec_, list_, pairs_, u_stage_, nodes_.mass, density, s_stage_, params, cspm_,
                                velocity_gradient_, u_rate_);
     compute_stress_rate<ExecSpace, Dim, memory_space>(exec_, velocity_gradient_, s_stage_, e_stage_, density, material_,

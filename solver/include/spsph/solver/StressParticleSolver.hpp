@@ -19,6 +19,7 @@
 #include <spsph/kernels/StressRate.hpp>
 #include <spsph/kernels/VelocityGradient.hpp>
 #include <spsph/solver/Rk4.hpp>
+#include <spsph/solver/StageParameters.hpp>
 
 #include <stdexcept>
 
@@ -133,14 +134,7 @@ class StressParticleSolver {
 
   void evaluate_rates(Real t) {
     transfer(u_stage_, s_stage_);
-    MomentumParameters<Dim> params;
-    params.av_alpha = settings_.av_alpha;
-    params.av_beta = settings_.av_beta;
-    params.sound_speed = sound_speed_;
-    params.smoothing_length = settings_.smoothing_length;
-    params.damping = settings_.damping;
-    const Real ramp = settings_.gravity_ramp_time > 0 ? math::min(Real(1), t / settings_.gravity_ramp_time) : Real(1);
-    for (int d = 0; d < Dim; ++d) params.body_force[d] = ramp * settings_.gravity[d];
+    const MomentumParameters<Dim> params = stage_momentum_parameters<Dim>(settings_, sound_speed_, t);
     compute_stress_particle_node_rates(exec_, node_to_points_, node_to_nodes_, nodes_.position, u_stage_, nodes_.mass,
                                        nodes_.density, node_stress_, points_.position, points_.mass, points_.density,
                                        s_stage_, kernel_, params, u_rate_);
