@@ -132,6 +132,64 @@ TEST(StressParticleBar, DISABLED_OwnerAverageFollowsTheSquareWaveWhereStandardSp
               sp_fit.plateau_error, std_fit.plateau_error, sp_fit.worst_switch_error * 1e6);
 }
 
+/// Alternating node velocities u_i = (-1)^i: the zero-energy mode of Standard SPH (Swegle et al.
+/// 1994), the set-up of Dyka et al. (1997). Standard SPH's symmetric gradient sums cancel on it, so
+/// the mode creates no stress and just persists; the stress-points, off the nodes, see it: stresses
+/// of the order of the impedance value rho c |u| appear and the velocities oscillate.
+TEST(StressParticleBar, StressPointsSeeTheZeroEnergyModeThatStandardSphMisses) {
+  const int n = 41;
+  const double dx = bar_length / (n - 1), dt = 4e-7, rho_c_u = 7833 * std::sqrt(200e9 / 7833) * 1.0;
+  auto alternating = [&]() {
+    auto nodes = bar_nodes(n);
+    auto u = Kokkos::create_mirror_view(nodes.velocity);
+    for (int i = 0; i < n; ++i) u(i, 0) = i % 2 ? 1.0 : -1.0;
+    Kokkos::deep_copy(nodes.velocity, u);
+    return nodes;
+  };
+  spsph::LinearElastic steel;
+  steel.young_modulus = 200e9;
+  spsph::StandardSphSettings<1> std_settings;
+  std_settings.dt = dt;
+  std_settings.smoothing_length = dx;
+  std_settings.update_positions = false;
+  spsph::StandardSphSolver<1, spsph::LinearElastic, spsph::CubicSplineKernel<1>, Exec> standard(
+      alternating(), steel, spsph::CubicSplineKernel<1>(dx), std_settings, spsph::NodeConstraints<1, MS>());
+  const auto nodes = alternating();
+  spsph::StressPointLayoutOptions layout;
+  layout.offset_fraction = 0.25;
+  spsph::StressParticleSettings<1> sp_settings;
+  sp_settings.dt = dt;
+  sp_settings.smoothing_length = dx;
+  sp_settings.transfer = spsph::NodeStressPointTransfer::OwnerAverage;
+  sp_settings.points_per_node = 2;
+  spsph::StressParticleSolver<1, spsph::LinearElastic, spsph::CubicSplineKernel<1>, Exec> stress_particle(
+      nodes, spsph::make_outside_stress_points<1, MS>(nodes, dx, spsph::OutsideConfiguration::IIB, layout), steel,
+      spsph::CubicSplineKernel<1>(dx), sp_settings, spsph::NodeConstraints<1, MS>());
+  double std_max_stress = 0, sp_max_stress = 0, sp_u_min = 0, sp_u_max = 0, std_u_min = 0;
+  const int mid = 20;  // interior node, far from the free ends over 8 us
+  for (int s = 0; s < 20; ++s) {
+    standard.step();
+    stress_particle.step();
+    std_max_stress = std::max(std_max_stress, std::abs(spsph::test::to_host(standard.stress())(mid, 0)));
+    sp_max_stress =
+        std::max(sp_max_stress, std::abs(spsph::test::to_host(stress_particle.stress_points().stress)(2 * mid, 0)));
+    const double u_sp = spsph::test::to_host(stress_particle.nodes().velocity)(mid, 0);
+    sp_u_min = std::min(sp_u_min, u_sp);
+    sp_u_max = std::max(sp_u_max, u_sp);
+    std_u_min = std::min(std_u_min, spsph::test::to_host(standard.nodes().velocity)(mid, 0));
+  }
+  // Standard SPH: no stress, the velocity stays at -1 m/s (measured |sigma| ~ 1e-7 Pa).
+  EXPECT_LT(std_max_stress, 1e-6 * rho_c_u);
+  EXPECT_NEAR(std_u_min, -1.0, 1e-3);
+  EXPECT_GT(spsph::test::to_host(standard.nodes().velocity)(mid, 0), -1.001);
+  // Stress-Particle SPH: stresses of order rho c |u| (measured 1.0 rho c |u|), the velocity swings
+  // through zero to the opposite sign.
+  EXPECT_GT(sp_max_stress, 0.5 * rho_c_u);
+  EXPECT_LT(sp_max_stress, 1.5 * rho_c_u);
+  EXPECT_GT(sp_u_max, 0.5);
+  EXPECT_LT(sp_u_min, -0.5);
+}
+
 TEST(StressParticleTransfer, OwnerAverageIsExact) {
   const auto nodes = bar_nodes(5);
   const auto points = spsph::make_outside_stress_points<1, MS>(nodes, bar_length / 4, spsph::OutsideConfiguration::IIB);
