@@ -61,23 +61,45 @@ History run(Solver& solver, double end_time, double dt) {
   return h;
 }
 
-History run_stress_particle_bar(spsph::NodeStressPointTransfer transfer, double end_time) {
-  const int n = 41;
-  const double dx = bar_length / (n - 1), dt = 4e-7;
-  const auto nodes = bar_nodes(n);
+// The 41-node steel bar's solvers: h = dx, dt = 0.4 us, no AV, positions fixed.
+constexpr int bar_nodes_count = 41;
+constexpr double bar_dx = bar_length / (bar_nodes_count - 1), bar_dt = 4e-7;
+using BarStressParticleSolver = spsph::StressParticleSolver<1, spsph::LinearElastic, spsph::CubicSplineKernel<1>, Exec>;
+using BarStandardSolver = spsph::StandardSphSolver<1, spsph::LinearElastic, spsph::CubicSplineKernel<1>, Exec>;
+
+spsph::LinearElastic steel() {
+  spsph::LinearElastic m;
+  m.young_modulus = 200e9;
+  return m;
+}
+
+/// Two stress-points per node at +-dx/4: "on either side" of each node (L979).
+BarStressParticleSolver bar_stress_particle_solver(const spsph::NodeSet<1, MS>& nodes,
+                                                   spsph::NodeStressPointTransfer transfer) {
   spsph::StressPointLayoutOptions layout;
-  layout.offset_fraction = 0.25;  // +-dx/4: the two stress-points of a node on either side (L979)
-  const auto points = spsph::make_outside_stress_points<1, MS>(nodes, dx, spsph::OutsideConfiguration::IIB, layout);
-  spsph::LinearElastic steel;
-  steel.young_modulus = 200e9;
+  layout.offset_fraction = 0.25;
+  const auto points = spsph::make_outside_stress_points<1, MS>(nodes, bar_dx, spsph::OutsideConfiguration::IIB, layout);
   spsph::StressParticleSettings<1> settings;
-  settings.dt = dt;
-  settings.smoothing_length = dx;
+  settings.dt = bar_dt;
+  settings.smoothing_length = bar_dx;
   settings.transfer = transfer;
   settings.points_per_node = 2;
-  spsph::StressParticleSolver<1, spsph::LinearElastic, spsph::CubicSplineKernel<1>, Exec> solver(
-      nodes, points, steel, spsph::CubicSplineKernel<1>(dx), settings, spsph::NodeConstraints<1, MS>());
-  return run(solver, end_time, dt);
+  return BarStressParticleSolver(nodes, points, steel(), spsph::CubicSplineKernel<1>(bar_dx), settings,
+                                 spsph::NodeConstraints<1, MS>());
+}
+
+BarStandardSolver bar_standard_solver(const spsph::NodeSet<1, MS>& nodes) {
+  spsph::StandardSphSettings<1> settings;
+  settings.dt = bar_dt;
+  settings.smoothing_length = bar_dx;
+  settings.update_positions = false;
+  return BarStandardSolver(nodes, steel(), spsph::CubicSplineKernel<1>(bar_dx), settings,
+                           spsph::NodeConstraints<1, MS>());
+}
+
+History run_stress_particle_bar(spsph::NodeStressPointTransfer transfer, double end_time) {
+  auto solver = bar_stress_particle_solver(bar_nodes(bar_nodes_count), transfer);
+  return run(solver, end_time, bar_dt);
 }
 
 /// Largest |u(0,t) - exact| away from (+-margin of) the switches, and the switch-time errors.
@@ -116,17 +138,8 @@ TEST(StressParticleBar, DISABLED_OwnerAverageFollowsTheSquareWaveWhereStandardSp
   EXPECT_LT(sp_fit.worst_switch_error, 1e-6);
   EXPECT_LT(sp_fit.plateau_error, 0.05 * 5.0);
 
-  const int n = 41;
-  const double dx = bar_length / (n - 1);
-  spsph::LinearElastic steel;
-  steel.young_modulus = 200e9;
-  spsph::StandardSphSettings<1> settings;
-  settings.dt = 4e-7;
-  settings.smoothing_length = dx;
-  settings.update_positions = false;
-  spsph::StandardSphSolver<1, spsph::LinearElastic, spsph::CubicSplineKernel<1>, Exec> standard(
-      bar_nodes(n), steel, spsph::CubicSplineKernel<1>(dx), settings, spsph::NodeConstraints<1, MS>());
-  const auto std_fit = fit_free_end_velocity(run(standard, end_time, 4e-7), 2e-6);
+  auto standard = bar_standard_solver(bar_nodes(bar_nodes_count));
+  const auto std_fit = fit_free_end_velocity(run(standard, end_time, bar_dt), 2e-6);
   EXPECT_GT(std_fit.plateau_error, 1.5);
   std::printf("u(0,t) plateau error: stress-particle %.3f m/s, standard %.3f m/s; worst switch error %.2f us\n",
               sp_fit.plateau_error, std_fit.plateau_error, sp_fit.worst_switch_error * 1e6);
@@ -137,34 +150,16 @@ TEST(StressParticleBar, DISABLED_OwnerAverageFollowsTheSquareWaveWhereStandardSp
 /// the mode creates no stress and just persists; the stress-points, off the nodes, see it: stresses
 /// of the order of the impedance value rho c |u| appear and the velocities oscillate.
 TEST(StressParticleBar, StressPointsSeeTheZeroEnergyModeThatStandardSphMisses) {
-  const int n = 41;
-  const double dx = bar_length / (n - 1), dt = 4e-7, rho_c_u = 7833 * std::sqrt(200e9 / 7833) * 1.0;
+  const double rho_c_u = 7833 * std::sqrt(200e9 / 7833) * 1.0;
   auto alternating = [&]() {
-    auto nodes = bar_nodes(n);
+    auto nodes = bar_nodes(bar_nodes_count);
     auto u = Kokkos::create_mirror_view(nodes.velocity);
-    for (int i = 0; i < n; ++i) u(i, 0) = i % 2 ? 1.0 : -1.0;
+    for (int i = 0; i < bar_nodes_count; ++i) u(i, 0) = i % 2 ? 1.0 : -1.0;
     Kokkos::deep_copy(nodes.velocity, u);
     return nodes;
   };
-  spsph::LinearElastic steel;
-  steel.young_modulus = 200e9;
-  spsph::StandardSphSettings<1> std_settings;
-  std_settings.dt = dt;
-  std_settings.smoothing_length = dx;
-  std_settings.update_positions = false;
-  spsph::StandardSphSolver<1, spsph::LinearElastic, spsph::CubicSplineKernel<1>, Exec> standard(
-      alternating(), steel, spsph::CubicSplineKernel<1>(dx), std_settings, spsph::NodeConstraints<1, MS>());
-  const auto nodes = alternating();
-  spsph::StressPointLayoutOptions layout;
-  layout.offset_fraction = 0.25;
-  spsph::StressParticleSettings<1> sp_settings;
-  sp_settings.dt = dt;
-  sp_settings.smoothing_length = dx;
-  sp_settings.transfer = spsph::NodeStressPointTransfer::OwnerAverage;
-  sp_settings.points_per_node = 2;
-  spsph::StressParticleSolver<1, spsph::LinearElastic, spsph::CubicSplineKernel<1>, Exec> stress_particle(
-      nodes, spsph::make_outside_stress_points<1, MS>(nodes, dx, spsph::OutsideConfiguration::IIB, layout), steel,
-      spsph::CubicSplineKernel<1>(dx), sp_settings, spsph::NodeConstraints<1, MS>());
+  auto standard = bar_standard_solver(alternating());
+  auto stress_particle = bar_stress_particle_solver(alternating(), spsph::NodeStressPointTransfer::OwnerAverage);
   double std_max_stress = 0, sp_max_stress = 0, sp_u_min = 0, sp_u_max = 0, std_u_min = 0;
   const int mid = 20;  // interior node, far from the free ends over 8 us
   for (int s = 0; s < 20; ++s) {

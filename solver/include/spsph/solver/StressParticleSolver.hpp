@@ -106,7 +106,6 @@ class StressParticleSolver {
     }
     ++steps_;
     time_ = static_cast<Real>(steps_) * dt;
-    transfer(nodes_.velocity, points_.stress);  // keep the interpolated fields current for output
     exec_.fence();
   }
 
@@ -114,8 +113,14 @@ class StressParticleSolver {
   long steps() const { return steps_; }
   const NodeSet<Dim, memory_space>& nodes() const { return nodes_; }
   const StressPointSet<Dim, memory_space>& stress_points() const { return points_; }
-  /// Stress interpolated onto the nodes at the current state.
+  /// Stress interpolated onto the nodes, and velocity onto the stress-points, as of the last RK4
+  /// stage. Call refresh_interpolated_fields() first to have them at the end-of-step state (output
+  /// only: every stage transfers afresh, so the step itself does not need it).
   const Stress& node_stress() const { return node_stress_; }
+  void refresh_interpolated_fields() {
+    transfer(nodes_.velocity, points_.stress);
+    exec_.fence();
+  }
   Real sound_speed() const { return sound_speed_; }
 
  private:
