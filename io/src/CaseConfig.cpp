@@ -19,4 +19,20 @@ const char* to_string(MaterialModel m) {
 
 const char* to_string(DensityMode m) { return m == DensityMode::Constant ? "constant" : "continuity"; }
 
+const char* to_string(StressPointApproach a) { return a == StressPointApproach::Inside ? "inside" : "outside"; }
+
+const char* to_string(StressPointTransfer t) {
+  switch (t) {
+    case StressPointTransfer::Shepard:
+      return "shepard";
+    case StressPointTransfer::Average:
+      return "average";
+    case StressPointTransfer::Mls:
+      return "mls";
+    case StressPointTransfer::OwnerAverage:
+      return "owner_average";
+  }
+  return "unknown";
+}
+
 }  // namespace spsph::io

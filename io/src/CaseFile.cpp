@@ -633,6 +633,8 @@ MethodConfig read_method(Reader& r, Section& top) {
   if (const auto d = s.choice("density", {"constant", "continuity"}))
     m.density = *d == 0 ? DensityMode::Constant : DensityMode::Continuity;
   m.cspm = s.boolean("cspm", m.cspm);
+  // Stress-Particle SPH holds positions fixed so far: that is its default (and only) choice.
+  if (m.method == Method::StressParticleSph) m.update_positions = false;
   m.update_positions = s.boolean("update_positions", m.update_positions);
   m.xsph_epsilon = s.number("xsph_epsilon", m.xsph_epsilon);
   m.damping = s.number("damping", m.damping);
@@ -642,6 +644,27 @@ MethodConfig read_method(Reader& r, Section& top) {
     m.av_beta = a.number("beta", 0.0);
   }
   return m;
+}
+
+StressPointConfig read_stress_points(Reader& r, Section& top, int dim) {
+  StressPointConfig sp;
+  if (dim == 1) {  // Dyka's bar: two stress-points per node, on either side (Section 5.2)
+    sp.approach = StressPointApproach::Outside;
+    sp.configuration = "IIB";
+  }
+  const toml::table* t = top.table("stress_points");
+  if (!t) return sp;
+  sp.given = true;
+  Section s(r, *t, "stress_points", {"approach", "configuration", "offset", "interpolation"});
+  if (const auto a = s.choice("approach", {"inside", "outside"})) {
+    sp.approach = *a == 0 ? StressPointApproach::Inside : StressPointApproach::Outside;
+    if (!s.has("configuration")) sp.configuration = *a == 0 ? "SP2" : "IIB";
+  }
+  sp.configuration = s.string("configuration").value_or(sp.configuration);
+  sp.offset = s.number("offset", sp.offset);
+  if (const auto m = s.choice("interpolation", {"shepard", "average", "mls", "owner_average"}))
+    sp.transfer = static_cast<StressPointTransfer>(*m);
+  return sp;
 }
 
 TimeConfig read_time(Reader& r, Section& top) {
@@ -688,9 +711,9 @@ BoundaryGroupConfig read_boundary(Reader& r, const toml::table& t, const std::st
 }
 
 CaseConfig convert(Reader& r, const toml::table& root, const std::string& default_name) {
-  Section top(
-      r, root, "",
-      {"name", "dim", "dx", "block", "material", "method", "time", "gravity", "initial_velocity", "boundary", "probe"});
+  Section top(r, root, "",
+              {"name", "dim", "dx", "block", "material", "method", "stress_points", "time", "gravity",
+               "initial_velocity", "boundary", "probe"});
   CaseConfig c;
   c.source = r.source();
   c.name = top.string("name").value_or(default_name);
@@ -709,6 +732,7 @@ CaseConfig convert(Reader& r, const toml::table& root, const std::string& defaul
 
   c.material = read_material(r, top, c.dim);
   c.method = read_method(r, top);
+  c.stress_points = read_stress_points(r, top, c.dim);
   c.time = read_time(r, top);
 
   if (const toml::table* g = top.table("gravity")) {
@@ -855,6 +879,30 @@ void validate(const CaseConfig& c, const Locator& where) {
   non_negative("method.damping", me.damping);
   non_negative("method.artificial_viscosity.alpha", me.av_alpha);
   non_negative("method.artificial_viscosity.beta", me.av_beta);
+
+  // Stress-points
+  const StressPointConfig& sp = c.stress_points;
+  if (me.method == Method::StressParticleSph) {
+    const bool inside = sp.approach == StressPointApproach::Inside;
+    const std::vector<std::string_view> inside_names = {"SP1", "SP2", "SP3", "SP2_reflected", "SP4"};
+    const std::vector<std::string_view> outside_names = {"IA", "IB", "IIA", "IIB", "IIC", "IID"};
+    const auto& names = inside ? inside_names : outside_names;
+    if (std::find(names.begin(), names.end(), sp.configuration) == names.end())
+      fail("stress_points.configuration", std::string("expected one of ") + join(names) + " for the " +
+                                              (inside ? "inside" : "outside") + " approach; got " +
+                                              in_quotes(sp.configuration));
+    if (inside && dim == 1)
+      fail("stress_points.approach", "the inside approach is defined in 2D only; 1D bars use \"outside\"");
+    if (dim == 3) fail("stress_points", "stress-point layouts are defined in 1D and 2D only (the thesis has no 3D)");
+    if (!(sp.offset > 0 && sp.offset <= 0.5))
+      fail("stress_points.offset",
+           "must satisfy 0 < offset <= 0.5 (r = offset dx, Eq. (4.138)); got " + fmt(sp.offset));
+    if (inside && sp.transfer == StressPointTransfer::OwnerAverage)
+      fail("stress_points.interpolation",
+           "owner_average needs the outside approach (inside stress-points have no owner)");
+  } else if (sp.given) {
+    fail("stress_points", "only used with method.name = \"stress_particle_sph\"");
+  }
 
   // Time
   const TimeConfig& t = c.time;

@@ -1,14 +1,17 @@
 #include <spsph/core/BuildInfo.hpp>
 #include <spsph/core/Lattice.hpp>
 #include <spsph/core/SmoothingKernel.hpp>
+#include <spsph/core/StressPointLayout.hpp>
 #include <spsph/core/materials/DruckerPrager.hpp>
 #include <spsph/core/materials/LinearElastic.hpp>
 #include <spsph/core/materials/PerzynaVonMises.hpp>
 #include <spsph/io/FrameWriter.hpp>
 #include <spsph/io/Names.hpp>
 #include <spsph/io/ProbeWriter.hpp>
+#include <spsph/kernels/StressRoughness.hpp>
 #include <spsph/solver/RunCase.hpp>
 #include <spsph/solver/StandardSphSolver.hpp>
+#include <spsph/solver/StressParticleSolver.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -173,10 +176,10 @@ int probe_code(const std::string& field) {
   return -1;
 }
 
-template <int Dim, class StressView>
+template <int Dim, class StressView, class PlasticView>
 void gather_probes(const IndexField<MS>& particle, const IndexField<MS>& code, const VectorField<Dim, MS>& velocity,
                    const VectorField<Dim, MS>& position, const VectorField<Dim, MS>& displacement,
-                   const StressView& stress, const ScalarField<MS>& plastic, const Kokkos::View<double*, MS>& out) {
+                   const StressView& stress, const PlasticView& plastic, const Kokkos::View<double*, MS>& out) {
   Kokkos::parallel_for(
       "spsph::gather_probes", Kokkos::RangePolicy<Exec>(0, particle.extent(0)), KOKKOS_LAMBDA(const int p) {
         const int i = particle(p), c = code(p);
@@ -216,6 +219,57 @@ std::vector<double> flatten(const View& v) {
   return out;
 }
 
+// ---- the two solvers, as the driver sees them ------------------------------------------------
+// Stress and plastic strain live on the nodes in Standard SPH; in Stress-Particle SPH on the
+// stress-points, and the nodes carry the values interpolated from them (refreshed for output).
+
+template <int Dim, class M, class K>
+const auto& node_stress_of(const StandardSphSolver<Dim, M, K, Exec>& s) {
+  return s.stress();
+}
+template <int Dim, class M, class K>
+auto node_plastic_strain_of(const StandardSphSolver<Dim, M, K, Exec>& s) {
+  return s.plastic_strain();
+}
+template <int Dim, class M, class K>
+void refresh_for_output(StandardSphSolver<Dim, M, K, Exec>&) {}
+template <int Dim, class M, class K>
+std::size_t stress_point_count(const StandardSphSolver<Dim, M, K, Exec>&) {
+  return 0;
+}
+
+template <int Dim, class M, class K>
+const auto& node_stress_of(const StressParticleSolver<Dim, M, K, Exec>& s) {
+  return s.node_stress();
+}
+template <int Dim, class M, class K>
+auto node_plastic_strain_of(const StressParticleSolver<Dim, M, K, Exec>& s) {
+  return Kokkos::subview(s.node_plastic_strain(), Kokkos::ALL, 0);
+}
+template <int Dim, class M, class K>
+void refresh_for_output(StressParticleSolver<Dim, M, K, Exec>& s) {
+  s.refresh_interpolated_fields();
+}
+template <int Dim, class M, class K>
+std::size_t stress_point_count(const StressParticleSolver<Dim, M, K, Exec>& s) {
+  return s.stress_points().size();
+}
+
+/// sigma_yy roughness (StressRoughness.hpp) on the particles that carry the stress: the nodes in
+/// Standard SPH, the stress-points in Stress-Particle SPH.
+template <int Dim, class M, class K>
+double syy_roughness(const StandardSphSolver<Dim, M, K, Exec>& s, double dx) {
+  const auto& n = s.nodes();
+  return stress_roughness(Exec(), n.position, n.mass, n.density, s.stress(), StressLayout<Dim>::yy,
+                          CubicSplineKernel<Dim>(1.5 * dx));
+}
+template <int Dim, class M, class K>
+double syy_roughness(const StressParticleSolver<Dim, M, K, Exec>& s, double dx) {
+  const auto& p = s.stress_points();
+  return stress_roughness(Exec(), p.position, p.mass, p.density, p.stress, StressLayout<Dim>::yy,
+                          CubicSplineKernel<Dim>(1.5 * dx));
+}
+
 template <int Dim, class Solver>
 io::ParticleFrame node_frame(const Solver& solver) {
   const auto& nodes = solver.nodes();
@@ -226,10 +280,51 @@ io::ParticleFrame node_frame(const Solver& solver) {
   frame.fields.push_back({"position", Dim, flatten(nodes.position), io::FieldKind::Vector});
   frame.fields.push_back({"velocity", Dim, flatten(nodes.velocity), io::FieldKind::Vector});
   frame.fields.push_back({"displacement", Dim, flatten(solver.displacement()), io::FieldKind::Vector});
-  frame.fields.push_back({"stress", StressLayout<Dim>::count, flatten(solver.stress()), io::FieldKind::Components});
-  frame.fields.push_back({"plastic_strain", 1, flatten(solver.plastic_strain()), io::FieldKind::Auto});
+  frame.fields.push_back(
+      {"stress", StressLayout<Dim>::count, flatten(node_stress_of(solver)), io::FieldKind::Components});
+  frame.fields.push_back({"plastic_strain", 1, flatten(node_plastic_strain_of(solver)), io::FieldKind::Auto});
   frame.fields.push_back({"density", 1, flatten(nodes.density), io::FieldKind::Auto});
   return frame;
+}
+
+template <int Dim, class M, class K>
+std::vector<io::ParticleFrame> frames_of(const StandardSphSolver<Dim, M, K, Exec>& solver) {
+  return {node_frame<Dim>(solver)};
+}
+
+template <int Dim, class M, class K>
+std::vector<io::ParticleFrame> frames_of(const StressParticleSolver<Dim, M, K, Exec>& solver) {
+  const auto& points = solver.stress_points();
+  io::ParticleFrame sp;
+  sp.set = "stress_points";
+  sp.dim = Dim;
+  sp.count = points.size();
+  sp.fields.push_back({"position", Dim, flatten(points.position), io::FieldKind::Vector});
+  sp.fields.push_back({"velocity", Dim, flatten(points.velocity), io::FieldKind::Vector});
+  sp.fields.push_back({"stress", StressLayout<Dim>::count, flatten(points.stress), io::FieldKind::Components});
+  sp.fields.push_back({"plastic_strain", 1, flatten(points.plastic_strain), io::FieldKind::Auto});
+  return {node_frame<Dim>(solver), sp};
+}
+
+/// Probes of the stress-point set (Stress-Particle SPH only): velocity (as interpolated), stress,
+/// plastic strain and position of the stress-point nearest to the probe point.
+template <int Dim, class M, class K>
+void gather_stress_point_probes(const StressParticleSolver<Dim, M, K, Exec>& solver, const IndexField<MS>& particle,
+                                const IndexField<MS>& code, const Kokkos::View<double*, MS>& out) {
+  const auto& p = solver.stress_points();
+  gather_probes<Dim>(particle, code, p.velocity, p.position, p.position, p.stress, p.plastic_strain, out);
+}
+template <int Dim, class M, class K>
+void gather_stress_point_probes(const StandardSphSolver<Dim, M, K, Exec>&, const IndexField<MS>&, const IndexField<MS>&,
+                                const Kokkos::View<double*, MS>&) {}
+
+template <int Dim, class M, class K>
+VectorField<Dim, MS> stress_point_positions(const StressParticleSolver<Dim, M, K, Exec>& solver) {
+  return solver.stress_points().position;
+}
+template <int Dim, class M, class K>
+VectorField<Dim, MS> stress_point_positions(const StandardSphSolver<Dim, M, K, Exec>&) {
+  return {};
 }
 
 // ---- progress -----------------------------------------------------------------------------------
@@ -245,66 +340,79 @@ std::string format_duration(double seconds) {
 
 // ---- the run ------------------------------------------------------------------------------------
 
-template <int Dim, class Material, class Kernel>
-RunResult run_standard(const io::CaseConfig& config, const RunOptions& options, const Material& material,
-                       const Kernel& kernel) {
+std::string method_description(const io::CaseConfig& config) {
+  if (config.method.method == io::Method::StandardSph) return "standard_sph";
+  const auto& sp = config.stress_points;
+  return std::string("stress_particle_sph, ") + io::to_string(sp.approach) + " " + sp.configuration + ", " +
+         io::to_string(sp.transfer) + " transfer" + (config.method.cspm ? ", CSPM" : "");
+}
+
+/// Nearest particle (host positions) to `point`; returns its index and distance.
+template <int Dim, class HostPositions>
+std::pair<int, double> nearest_particle(const HostPositions& x, const io::Vec3& point) {
+  int best = -1;
+  double best_r2 = std::numeric_limits<double>::max();
+  for (std::size_t i = 0; i < x.extent(0); ++i) {
+    double r2 = 0;
+    for (int d = 0; d < Dim; ++d) r2 += std::pow(x(i, d) - point[d], 2);
+    if (r2 < best_r2) best_r2 = r2, best = static_cast<int>(i);
+  }
+  return {best, std::sqrt(best_r2)};
+}
+
+/// The time loop, output and summary, shared by both methods (the solver is built by the caller).
+template <int Dim, class Solver>
+RunResult run_solver(const io::CaseConfig& config, const RunOptions& options, Solver& solver, double dt,
+                     const NodeSet<Dim, Kokkos::HostSpace>& host_nodes) {
   std::ostream* log = options.log;
-  const auto host_nodes = build_nodes<Dim>(config);
-  std::vector<std::size_t> group_sizes;
-  auto constraints = build_constraints<Dim>(config, host_nodes, group_sizes);
-  if (log)
-    for (std::size_t g = 0; g < group_sizes.size(); ++g)
-      *log << "boundary " << config.boundaries[g].name << ": " << group_sizes[g] << " nodes\n";
-  const auto nodes = copy_nodes_to<MS>(host_nodes);
-
-  StandardSphSettings<Dim> settings;
-  settings.dt = case_time_step(config);
-  settings.smoothing_length = smoothing_length(config);
-  settings.av_alpha = config.method.av_alpha;
-  settings.av_beta = config.method.av_beta;
-  settings.damping = config.method.damping;
-  for (int d = 0; d < Dim; ++d) settings.gravity[d] = config.gravity.acceleration[d];
-  settings.gravity_ramp_time = config.gravity.ramp_time;
-  settings.cspm = config.method.cspm;
-  settings.continuity_density = config.method.density == io::DensityMode::Continuity;
-  settings.update_positions = config.method.update_positions;
-  settings.xsph_epsilon = config.method.xsph_epsilon;
-
-  StandardSphSolver<Dim, Material, Kernel, Exec> solver(nodes, material, kernel, settings, constraints);
-
-  // Probes: the node nearest to each point at t = 0 (stress lives on the nodes in Standard SPH).
+  // Probes: the particle of the probe's set nearest to each point at t = 0. Node probes and
+  // stress-point probes are gathered separately, then merged in case-file order.
   const std::size_t np = config.probes.size();
-  IndexField<MS> probe_particle("probes.particle", np), probe_code_view("probes.code", np);
-  Kokkos::View<double*, MS> probe_values("probes.values", np);
   std::vector<std::string> probe_names;
+  std::vector<std::size_t> node_probe_slot, point_probe_slot;  // position of each in the CSV row
+  std::vector<int> node_probe_particle, node_probe_code, point_probe_particle, point_probe_code;
+  bool node_probes_need_interpolation = false;  // a node stress / eps_p probe in Stress-Particle SPH
   {
-    auto particle_h = Kokkos::create_mirror_view(probe_particle);
-    auto code_h = Kokkos::create_mirror_view(probe_code_view);
+    const auto sp_positions =
+        Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), stress_point_positions<Dim>(solver));
     for (std::size_t p = 0; p < np; ++p) {
       const auto& probe = config.probes[p];
-      int best = -1;
-      double best_r2 = std::numeric_limits<double>::max();
-      for (std::size_t i = 0; i < host_nodes.size(); ++i) {
-        double r2 = 0;
-        for (int d = 0; d < Dim; ++d) r2 += std::pow(host_nodes.position(i, d) - probe.point[d], 2);
-        if (r2 < best_r2) best_r2 = r2, best = static_cast<int>(i);
-      }
+      const bool on_points = probe.set == "stress_points";
       const int code = probe_code<Dim>(probe.field);
-      if (best < 0 || code < 0)
+      if (code < 0)
         throw CaseSetupError("probe '" + probe.name + "': field '" + probe.field + "' is not available in " +
                              std::to_string(Dim) + "D");
-      particle_h(p) = best;
-      code_h(p) = code;
+      if (on_points && code >= ProbeDisplacement)
+        throw CaseSetupError("probe '" + probe.name + "': field '" + probe.field +
+                             "' is a node quantity; use set = \"nodes\"");
+      const auto [best, distance] = on_points ? nearest_particle<Dim>(sp_positions, probe.point)
+                                              : nearest_particle<Dim>(host_nodes.position, probe.point);
+      if (best < 0) throw CaseSetupError("probe '" + probe.name + "': the " + probe.set + " set is empty");
+      (on_points ? point_probe_slot : node_probe_slot).push_back(p);
+      (on_points ? point_probe_particle : node_probe_particle).push_back(best);
+      (on_points ? point_probe_code : node_probe_code).push_back(code);
+      if (!on_points && stress_point_count(solver) > 0 && code >= ProbeStress && code < ProbePosition)
+        node_probes_need_interpolation = true;
       probe_names.push_back(probe.name);
       if (log)
-        *log << "probe " << probe.name << ": " << probe.field << " at node " << best << " (" << std::sqrt(best_r2)
-             << " m from the requested point)\n";
+        *log << "probe " << probe.name << ": " << probe.field << " at " << (on_points ? "stress-point " : "node ")
+             << best << " (" << distance << " m from the requested point)\n";
     }
-    Kokkos::deep_copy(probe_particle, particle_h);
-    Kokkos::deep_copy(probe_code_view, code_h);
   }
+  auto to_device = [](const std::vector<int>& v, const char* label) {
+    IndexField<MS> d(std::string(label), v.size());
+    const auto h = Kokkos::create_mirror_view(d);
+    for (std::size_t i = 0; i < v.size(); ++i) h(i) = v[i];
+    Kokkos::deep_copy(d, h);
+    return d;
+  };
+  const auto node_probe_particle_d = to_device(node_probe_particle, "probes.node_particle");
+  const auto node_probe_code_d = to_device(node_probe_code, "probes.node_code");
+  const auto point_probe_particle_d = to_device(point_probe_particle, "probes.point_particle");
+  const auto point_probe_code_d = to_device(point_probe_code, "probes.point_code");
+  Kokkos::View<double*, MS> node_probe_values("probes.node_values", node_probe_slot.size()),
+      point_probe_values("probes.point_values", point_probe_slot.size());
 
-  const double dt = settings.dt;
   const double end_time = options.end_time.value_or(config.time.end_time);
   long max_steps = options.max_steps.value_or(config.time.max_steps);
   const long steps_to_end = static_cast<long>(std::ceil(end_time / dt - 1e-9));
@@ -318,27 +426,39 @@ RunResult run_standard(const io::CaseConfig& config, const RunOptions& options, 
   std::vector<double> probe_min(np, std::numeric_limits<double>::infinity()),
       probe_max(np, -std::numeric_limits<double>::infinity()), probe_last(np, 0.0),
       probe_first_nonzero(np, std::numeric_limits<double>::quiet_NaN());
+  std::vector<double> row(np);
   auto write_probes = [&]() {
     if (np == 0) return;
-    gather_probes<Dim>(probe_particle, probe_code_view, solver.nodes().velocity, solver.nodes().position,
-                       solver.displacement(), solver.stress(), solver.plastic_strain(), probe_values);
-    const auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), probe_values);
-    probes.write(solver.time(), std::vector<double>(h.data(), h.data() + np));
+    if (node_probes_need_interpolation) refresh_for_output(solver);
+    if (!node_probe_slot.empty())
+      gather_probes<Dim>(node_probe_particle_d, node_probe_code_d, solver.nodes().velocity, solver.nodes().position,
+                         solver.displacement(), node_stress_of(solver), node_plastic_strain_of(solver),
+                         node_probe_values);
+    if (!point_probe_slot.empty())
+      gather_stress_point_probes<Dim>(solver, point_probe_particle_d, point_probe_code_d, point_probe_values);
+    const auto hn = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), node_probe_values);
+    const auto hp = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), point_probe_values);
+    for (std::size_t k = 0; k < node_probe_slot.size(); ++k) row[node_probe_slot[k]] = hn(k);
+    for (std::size_t k = 0; k < point_probe_slot.size(); ++k) row[point_probe_slot[k]] = hp(k);
+    probes.write(solver.time(), row);
     for (std::size_t p = 0; p < np; ++p) {
-      probe_min[p] = std::min(probe_min[p], h(p));
-      probe_max[p] = std::max(probe_max[p], h(p));
-      probe_last[p] = h(p);
-      if (std::isnan(probe_first_nonzero[p]) && h(p) != 0) probe_first_nonzero[p] = solver.time();
+      probe_min[p] = std::min(probe_min[p], row[p]);
+      probe_max[p] = std::max(probe_max[p], row[p]);
+      probe_last[p] = row[p];
+      if (std::isnan(probe_first_nonzero[p]) && row[p] != 0) probe_first_nonzero[p] = solver.time();
     }
   };
   auto write_frame = [&]() {
-    frames.write_frame(solver.steps(), solver.time(), std::vector<io::ParticleFrame>{node_frame<Dim>(solver)});
+    refresh_for_output(solver);
+    frames.write_frame(solver.steps(), solver.time(), frames_of<Dim>(solver));
   };
 
   if (log)
     *log << "case " << config.name << ": " << host_nodes.size() << " nodes, " << Dim << "D, "
-         << io::to_string(config.material.model) << ", standard_sph, dt = " << dt << " s, " << total_steps
-         << " steps to t = " << std::min(end_time, total_steps * dt)
+         << io::to_string(config.material.model) << ", " << method_description(config)
+         << (stress_point_count(solver) > 0 ? " (" + std::to_string(stress_point_count(solver)) + " stress-points)"
+                                            : "")
+         << ", dt = " << dt << " s, " << total_steps << " steps to t = " << std::min(end_time, total_steps * dt)
          << (total_steps < steps_to_end ? " s (--max-steps)" : " s") << ", on " << Exec::name() << " ("
          << Exec().concurrency() << " threads)\n";
 
@@ -389,7 +509,7 @@ RunResult run_standard(const io::CaseConfig& config, const RunOptions& options, 
   summary.backend = Exec::name();
   summary.threads = static_cast<int>(Exec().concurrency());
   summary.n_nodes = host_nodes.size();
-  summary.n_stress_points = 0;
+  summary.n_stress_points = stress_point_count(solver);
   summary.steps = solver.steps();
   summary.final_time = solver.time();
   summary.wall_seconds = wall;
@@ -397,11 +517,13 @@ RunResult run_standard(const io::CaseConfig& config, const RunOptions& options, 
   summary.extra_strings = {{"method", io::to_string(config.method.method)},
                            {"material", io::to_string(config.material.model)},
                            {"kernel", config.method.kernel},
+                           {"method_details", method_description(config)},
                            {"source", config.source},
                            {"spsph_version", build_info().spsph_version}};
   // Generic metrics; case-specific ones come from the probes (probe.<name>.final/min/max).
+  refresh_for_output(solver);
   const auto u = flatten(solver.nodes().velocity), disp = flatten(solver.displacement()),
-             m = flatten(solver.nodes().mass), eps = flatten(solver.plastic_strain());
+             m = flatten(solver.nodes().mass), eps = flatten(node_plastic_strain_of(solver));
   double kinetic = 0, max_disp = 0, max_eps = 0, momentum[3] = {};
   for (std::size_t i = 0; i < host_nodes.size(); ++i) {
     double d2 = 0, u2 = 0;
@@ -419,7 +541,11 @@ RunResult run_standard(const io::CaseConfig& config, const RunOptions& options, 
                      {"max_displacement", max_disp},
                      {"max_plastic_strain", max_eps},
                      {"momentum_x", momentum[0]}};
-  if constexpr (Dim >= 2) summary.metrics.push_back({"momentum_y", momentum[1]});
+  if constexpr (Dim >= 2) {
+    summary.metrics.push_back({"momentum_y", momentum[1]});
+    // RMS deviation of sigma_yy from its linear-MLS smoothing (h = 1.5 dx) on the stress carriers.
+    summary.metrics.push_back({"syy_roughness", syy_roughness(solver, config.dx)});
+  }
   for (std::size_t p = 0; p < np; ++p) {
     const std::string key = "probe." + probe_names[p] + ".";
     summary.metrics.push_back({key + "final", probe_last[p]});
@@ -444,11 +570,132 @@ RunResult run_standard(const io::CaseConfig& config, const RunOptions& options, 
   return result;
 }
 
+template <int Dim, class Material, class Kernel>
+RunResult run_standard(const io::CaseConfig& config, const RunOptions& options, const Material& material,
+                       const Kernel& kernel) {
+  std::ostream* log = options.log;
+  const auto host_nodes = build_nodes<Dim>(config);
+  std::vector<std::size_t> group_sizes;
+  auto constraints = build_constraints<Dim>(config, host_nodes, group_sizes);
+  if (log)
+    for (std::size_t g = 0; g < group_sizes.size(); ++g)
+      *log << "boundary " << config.boundaries[g].name << ": " << group_sizes[g] << " nodes\n";
+  const auto nodes = copy_nodes_to<MS>(host_nodes);
+
+  StandardSphSettings<Dim> settings;
+  settings.dt = case_time_step(config);
+  settings.smoothing_length = smoothing_length(config);
+  settings.av_alpha = config.method.av_alpha;
+  settings.av_beta = config.method.av_beta;
+  settings.damping = config.method.damping;
+  for (int d = 0; d < Dim; ++d) settings.gravity[d] = config.gravity.acceleration[d];
+  settings.gravity_ramp_time = config.gravity.ramp_time;
+  settings.cspm = config.method.cspm;
+  settings.continuity_density = config.method.density == io::DensityMode::Continuity;
+  settings.update_positions = config.method.update_positions;
+  settings.xsph_epsilon = config.method.xsph_epsilon;
+
+  StandardSphSolver<Dim, Material, Kernel, Exec> solver(nodes, material, kernel, settings, constraints);
+
+  return run_solver<Dim>(config, options, solver, settings.dt, host_nodes);
+}
+
+template <int Dim>
+StressPointSet<Dim, MS> build_stress_points(const io::CaseConfig& config, const NodeSet<Dim, MS>& nodes) {
+  const auto& sp = config.stress_points;
+  try {
+    if (sp.approach == io::StressPointApproach::Outside) {
+      StressPointLayoutOptions layout;
+      layout.offset_fraction = sp.offset;
+      return make_outside_stress_points<Dim, MS>(nodes, config.dx, parse_outside_configuration(sp.configuration),
+                                                 layout);
+    }
+    // Inside: the quads of every block (node-centred lattices), concatenated.
+    std::vector<StressPointSet<Dim, Kokkos::HostSpace>> parts;
+    std::size_t total = 0;
+    for (const auto& bc : config.blocks) {
+      LatticeBlock<Dim> block;
+      for (int d = 0; d < Dim; ++d) {
+        block.origin[d] = bc.origin[d];
+        block.count[d] = bc.count[d];
+      }
+      block.spacing = config.dx;
+      block.density = config.material.density;
+      parts.push_back(make_inside_stress_points<Dim, Kokkos::HostSpace>(
+          block, parse_inside_configuration(sp.configuration == "SP2_reflected" ? "SP2Reflected" : sp.configuration)));
+      total += parts.back().size();
+    }
+    StressPointSet<Dim, Kokkos::HostSpace> all(total);
+    std::size_t offset = 0;
+    for (const auto& part : parts) {
+      for (std::size_t j = 0; j < part.size(); ++j) {
+        for (int d = 0; d < Dim; ++d) all.position(offset + j, d) = part.position(j, d);
+        all.mass(offset + j) = part.mass(j);
+        all.density(offset + j) = part.density(j);
+      }
+      offset += part.size();
+    }
+    StressPointSet<Dim, MS> out(total);
+    Kokkos::deep_copy(out.position, all.position);
+    Kokkos::deep_copy(out.mass, all.mass);
+    Kokkos::deep_copy(out.density, all.density);
+    return out;
+  } catch (const std::invalid_argument& e) {
+    throw CaseSetupError(config.source + ": stress_points: " + e.what());
+  }
+}
+
+template <int Dim, class Material, class Kernel>
+RunResult run_stress_particle(const io::CaseConfig& config, const RunOptions& options, const Material& material,
+                              const Kernel& kernel) {
+  std::ostream* log = options.log;
+  const auto host_nodes = build_nodes<Dim>(config);
+  std::vector<std::size_t> group_sizes;
+  auto constraints = build_constraints<Dim>(config, host_nodes, group_sizes);
+  if (log)
+    for (std::size_t g = 0; g < group_sizes.size(); ++g)
+      *log << "boundary " << config.boundaries[g].name << ": " << group_sizes[g] << " nodes\n";
+  const auto nodes = copy_nodes_to<MS>(host_nodes);
+  const auto points = build_stress_points<Dim>(config, nodes);
+
+  StressParticleSettings<Dim> settings;
+  settings.dt = case_time_step(config);
+  settings.smoothing_length = smoothing_length(config);
+  settings.av_alpha = config.method.av_alpha;
+  settings.av_beta = config.method.av_beta;
+  settings.damping = config.method.damping;
+  for (int d = 0; d < Dim; ++d) settings.gravity[d] = config.gravity.acceleration[d];
+  settings.gravity_ramp_time = config.gravity.ramp_time;
+  settings.cspm = config.method.cspm;
+  switch (config.stress_points.transfer) {
+    case io::StressPointTransfer::OwnerAverage:
+      settings.transfer = NodeStressPointTransfer::OwnerAverage;
+      settings.points_per_node =
+          stress_points_per_node(parse_outside_configuration(config.stress_points.configuration));
+      break;
+    case io::StressPointTransfer::Average:
+      settings.interpolation = InterpolationMethod::Average;
+      break;
+    case io::StressPointTransfer::Mls:
+      settings.interpolation = InterpolationMethod::Mls;
+      break;
+    case io::StressPointTransfer::Shepard:
+      settings.interpolation = InterpolationMethod::Shepard;
+      break;
+  }
+  StressParticleSolver<Dim, Material, Kernel, Exec> solver(nodes, points, material, kernel, settings, constraints);
+  return run_solver<Dim>(config, options, solver, settings.dt, host_nodes);
+}
+
 template <int Dim, class Material>
 RunResult dispatch_kernel(const io::CaseConfig& config, const RunOptions& options, const Material& material) {
   const Real h = smoothing_length(config);
-  if (parse_kernel_type(config.method.kernel) == KernelType::WendlandC2)
+  const bool sp = config.method.method == io::Method::StressParticleSph;
+  if (parse_kernel_type(config.method.kernel) == KernelType::WendlandC2) {
+    if (sp) return run_stress_particle<Dim>(config, options, material, WendlandC2Kernel<Dim>(h));
     return run_standard<Dim>(config, options, material, WendlandC2Kernel<Dim>(h));
+  }
+  if (sp) return run_stress_particle<Dim>(config, options, material, CubicSplineKernel<Dim>(h));
   return run_standard<Dim>(config, options, material, CubicSplineKernel<Dim>(h));
 }
 
@@ -502,10 +749,29 @@ double case_time_step(const io::CaseConfig& config) {
   return dt;
 }
 
+void check_case_supported(const io::CaseConfig& config) {
+  if (config.method.method != io::Method::StressParticleSph) return;
+  auto refuse = [&](const std::string& key, const std::string& problem) {
+    throw CaseSetupError(config.source + ": " + key + ": " + problem);
+  };
+  const auto& me = config.method;
+  if (me.update_positions)
+    refuse("method.update_positions",
+           "stress_particle_sph holds nodes and stress-points fixed so far (stress-point motion is not implemented "
+           "yet); set method.update_positions = false (its default for this method)");
+  if (me.xsph_epsilon > 0)
+    refuse("method.xsph_epsilon", "needs moving positions, which stress_particle_sph lacks so far");
+  if (me.density == io::DensityMode::Continuity)
+    refuse("method.density", "stress_particle_sph supports constant density only (as in every thesis case)");
+  if (config.stress_points.approach == io::StressPointApproach::Inside)
+    for (std::size_t b = 0; b < config.blocks.size(); ++b)
+      if (config.blocks[b].placement != io::Placement::NodeCentred)
+        refuse("block[" + std::to_string(b) + "].placement",
+               "the inside approach puts stress-points in the quads between nodes and needs node_centred blocks");
+}
+
 RunResult run_case(const io::CaseConfig& config, const RunOptions& options) {
-  if (config.method.method != io::Method::StandardSph)
-    throw CaseSetupError(config.source + ": method.name: \"" + io::to_string(config.method.method) +
-                         "\" is not available yet (Stress-Particle SPH arrives with issue 4); use \"standard_sph\"");
+  check_case_supported(config);
   case_time_step(config);  // refuse before anything is written
   switch (config.dim) {
     case 1:

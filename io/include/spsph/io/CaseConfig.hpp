@@ -92,6 +92,23 @@ struct MethodConfig {
   double damping = 0;  // mu_d [1/s], Eq. (4.74)
 };
 
+/// Stress-points of Stress-Particle SPH (Section 4.8; `[stress_points]` in a case file).
+enum class StressPointApproach { Inside, Outside };
+enum class StressPointTransfer { Shepard, Average, Mls, OwnerAverage };
+
+struct StressPointConfig {
+  bool given = false;  // a [stress_points] table was present
+  /// Inside: stress-points in the quads between nodes (SP1, SP2, SP3, SP2_reflected, SP4; needs
+  /// node-centred blocks). Outside: each node owns its stress-points (IA, IB, IIA, IIB, IIC, IID).
+  StressPointApproach approach = StressPointApproach::Inside;
+  std::string configuration = "SP2";
+  double offset = 1.0 / 3.0;  // outside: r = offset * dx, Eq. (4.138), 0 < offset <= 1/2
+  /// Node <-> stress-point transfer: SPH-CSPM (Shepard, Eqs. (4.125)-(4.126), the default),
+  /// Average (4.123)-(4.124), linear MLS (4.127)-(4.137), or owner_average (outside approach only:
+  /// owner's velocity, mean of the owned stresses; Dyka's 1D scheme).
+  StressPointTransfer transfer = StressPointTransfer::Shepard;
+};
+
 struct TimeConfig {
   double end_time = 0;         // [s]
   std::optional<double> dt;    // fixed step [s]; otherwise from the Courant number
@@ -114,6 +131,7 @@ struct CaseConfig {
   std::vector<BlockConfig> blocks;
   MaterialConfig material;
   MethodConfig method;
+  StressPointConfig stress_points;  // used when method.method == StressParticleSph
   TimeConfig time;
   GravityConfig gravity;
   std::vector<InitialVelocityConfig> initial_velocity;

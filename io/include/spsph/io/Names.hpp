@@ -8,5 +8,7 @@ namespace spsph::io {
 const char* to_string(Method m);
 const char* to_string(MaterialModel m);
 const char* to_string(DensityMode m);
+const char* to_string(StressPointApproach a);
+const char* to_string(StressPointTransfer t);
 
 }  // namespace spsph::io

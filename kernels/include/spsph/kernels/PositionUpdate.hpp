@@ -50,4 +50,16 @@ void update_positions(const ExecSpace& exec, const NeighbourList<MemorySpace>& l
       });
 }
 
+/// Displacement only, positions held fixed: s += dt (u^{t+dt} + u^t) / 2, the move of Eq. (4.113).
+template <class ExecSpace, int Dim, class MemorySpace>
+void integrate_displacement(const ExecSpace& exec, const VectorField<Dim, MemorySpace>& displacement,
+                            const nondeduced_t<VectorField<Dim, MemorySpace>>& velocity_old,
+                            const nondeduced_t<VectorField<Dim, MemorySpace>>& velocity_new, Real dt) {
+  Kokkos::parallel_for(
+      "spsph::integrate_displacement", Kokkos::RangePolicy<ExecSpace>(exec, 0, displacement.extent(0)),
+      KOKKOS_LAMBDA(const int i) {
+        for (int d = 0; d < Dim; ++d) displacement(i, d) += Real(0.5) * dt * (velocity_old(i, d) + velocity_new(i, d));
+      });
+}
+
 }  // namespace spsph

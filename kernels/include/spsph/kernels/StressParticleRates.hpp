@@ -13,7 +13,9 @@
 namespace spsph {
 
 /// `node_stress` holds the stress interpolated onto the nodes; `to_stress_points` lists each node's
-/// stress-point neighbours, `to_nodes` its node neighbours (only read when AV is on).
+/// stress-point neighbours, `to_nodes` its node neighbours (only read when AV is on). With
+/// params.cspm the stress term takes the corrected difference form over the stress-points, with
+/// `cspm_correction` the per-node A^-1 built from the stress-point neighbours (CspmCorrection.hpp).
 template <class ExecSpace, int Dim, class MemorySpace, class Kernel, class StressView>
 void compute_stress_particle_node_rates(
     const ExecSpace& exec, const NeighbourList<MemorySpace>& to_stress_points,
@@ -23,10 +25,10 @@ void compute_stress_particle_node_rates(
     const StressView& node_stress, const nondeduced_t<VectorField<Dim, MemorySpace>>& sp_position,
     const nondeduced_t<ScalarField<MemorySpace>>& sp_mass, const nondeduced_t<ScalarField<MemorySpace>>& sp_density,
     const StressView& sp_stress, const Kernel& kernel, const MomentumParameters<Dim>& params,
-    const nondeduced_t<VectorField<Dim, MemorySpace>>& acceleration) {
+    const nondeduced_t<VectorField<Dim, MemorySpace>>& acceleration,
+    const nondeduced_t<TensorField<Dim, MemorySpace>>& cspm_correction = {}) {
   MomentumParameters<Dim> stress_only = params;  // the stress term alone over node-stress-point pairs
   stress_only.av_alpha = stress_only.av_beta = 0;
-  stress_only.cspm = false;
   MomentumParameters<Dim> viscosity_only = params;  // AV alone over node-node pairs (zero stresses)
   viscosity_only.cspm = false;
   const bool use_av = params.av_alpha > 0 || params.av_beta > 0;
@@ -44,7 +46,7 @@ void compute_stress_particle_node_rates(
           const auto dw = kernel.gradient(pair.xij, pair.r);
           load_stress_matrix<Dim>(sp_stress, j, sj);
           accumulate_momentum_pair<Dim>(stress_only, si, sj, rho_i, sp_density(j), sp_mass(j), none, pair.xij,
-                                        pair.r * pair.r, dw, dw, acc);
+                                        pair.r * pair.r, dw, corrected_gradient<Dim>(dw, cspm_correction, i), acc);
         }
         if (use_av)
           for (int k = to_nodes.begin(i); k < to_nodes.end(i); ++k) {
@@ -62,6 +64,23 @@ void compute_stress_particle_node_rates(
       });
 }
 
+/// Mean over each node's owned stress-points of a per-stress-point field (any component count).
+/// Outside layouts number a node's stress-points contiguously: node i owns i*n .. i*n + n - 1.
+template <class ExecSpace, class SourceView, class TargetView>
+void average_owned(const ExecSpace& exec, int points_per_node, const SourceView& sp_field,
+                   const TargetView& node_field) {
+  const int ncomp = static_cast<int>(node_field.extent(1));
+  Kokkos::parallel_for(
+      "spsph::average_owned", Kokkos::RangePolicy<ExecSpace>(exec, 0, node_field.extent(0)),
+      KOKKOS_LAMBDA(const int i) {
+        for (int c = 0; c < ncomp; ++c) {
+          Real sum = 0;
+          for (int k = 0; k < points_per_node; ++k) sum += sp_field(i * points_per_node + k, c);
+          node_field(i, c) = sum / points_per_node;
+        }
+      });
+}
+
 /// Owner-average transfer of the outside approach (Dyka's 1D scheme, Section 5.2): each
 /// stress-point takes its owner node's velocity, and each node the mean stress of the stress-points
 /// it owns (Eqs. (4.123)-(4.124) with the owner as the only "surrounding" particle).
@@ -70,22 +89,12 @@ void transfer_by_owner(const ExecSpace& exec, const IndexField<MemorySpace>& own
                        const VectorField<Dim, MemorySpace>& node_velocity,
                        const nondeduced_t<VectorField<Dim, MemorySpace>>& sp_velocity, const StressView& sp_stress,
                        const StressView& node_stress) {
-  const int ncomp = static_cast<int>(sp_stress.extent(1));
   Kokkos::parallel_for(
       "spsph::owner_velocity", Kokkos::RangePolicy<ExecSpace>(exec, 0, sp_velocity.extent(0)),
       KOKKOS_LAMBDA(const int j) {
         for (int d = 0; d < Dim; ++d) sp_velocity(j, d) = node_velocity(owner(j), d);
       });
-  // Outside layouts number a node's stress-points contiguously: node i owns i*n .. i*n + n - 1.
-  Kokkos::parallel_for(
-      "spsph::owner_stress", Kokkos::RangePolicy<ExecSpace>(exec, 0, node_stress.extent(0)),
-      KOKKOS_LAMBDA(const int i) {
-        for (int c = 0; c < ncomp; ++c) {
-          Real sum = 0;
-          for (int k = 0; k < points_per_node; ++k) sum += sp_stress(i * points_per_node + k, c);
-          node_stress(i, c) = sum / points_per_node;
-        }
-      });
+  average_owned(exec, points_per_node, sp_stress, node_stress);
 }
 
 }  // namespace spsph

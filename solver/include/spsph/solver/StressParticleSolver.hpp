@@ -1,20 +1,27 @@
 #pragma once
 // Stress-Particle SPH (Section 4.8-4.9): velocity on the nodes, stress on a second set of
 // stress-points. Per RK4 stage (L1717-1769 order):
-//   1. velocity node -> stress-point and stress stress-point -> node (Shepard, Eqs. (4.150)-(4.151),
-//      or the owner average of the outside approach, Eqs. (4.123)-(4.124));
-//   2. node velocity constraints and the stress return on the stress-points;
+//   1. velocity node -> stress-point and stress stress-point -> node (Average, SPH-CSPM/Shepard or
+//      linear MLS interpolation, Eqs. (4.123)-(4.137), or the owner average of Dyka's 1D scheme);
+//   2. node boundary conditions on the interpolated node stress (zero traction, symmetry);
 //   3. stress divergence on the nodes (4.152) with AV between nodes, body force, damping;
 //   4. velocity gradient on the stress-points (4.153), then Jaumann + material rate there;
-//   5. stage update of u (nodes) and sigma, eps_p (stress-points).
-// Positions are held fixed (the small-displacement cases of Chapter 5); stress-point motion is the
-// next part of issue 4.
+//   5. stage update of u (nodes) and sigma, eps_p (stress-points); velocity constraints and the
+//      stress return on the new stage state.
+// Optional CSPM (Eqs. (4.79)-(4.81)) corrects both gradients: the node's from its stress-point
+// neighbours, the stress-point's from its node neighbours.
+//
+// Positions are held fixed (the small-displacement cases of Chapter 5): neighbour lists and CSPM
+// matrices are built once. Node displacements are still integrated, s += dt (u^n + u^{n+1}) / 2
+// (Eq. (4.113) without moving the particles), for output and probes.
 
 #include <spsph/core/NodeSet.hpp>
 #include <spsph/core/StressPointSet.hpp>
+#include <spsph/kernels/CspmCorrection.hpp>
 #include <spsph/kernels/NeighbourList.hpp>
 #include <spsph/kernels/NodeConstraints.hpp>
-#include <spsph/kernels/ShepardInterpolation.hpp>
+#include <spsph/kernels/NodeStressPointInterpolation.hpp>
+#include <spsph/kernels/PositionUpdate.hpp>
 #include <spsph/kernels/StressParticleRates.hpp>
 #include <spsph/kernels/StressRate.hpp>
 #include <spsph/kernels/VelocityGradient.hpp>
@@ -26,8 +33,8 @@
 namespace spsph {
 
 enum class NodeStressPointTransfer {
-  Shepard,       // SPH-CSPM interpolation, Eqs. (4.125)-(4.126) (the thesis's default from 5.4 on)
-  OwnerAverage,  // outside approach: owner's velocity, mean of owned stresses (Dyka 1995 in 1D)
+  Interpolation,  // Average, SPH-CSPM (Shepard) or MLS, per StressParticleSettings::interpolation
+  OwnerAverage,   // outside approach: owner's velocity, mean of owned stresses (Dyka 1995 in 1D)
 };
 
 template <int Dim>
@@ -38,8 +45,10 @@ struct StressParticleSettings {
   Real damping = 0;
   Vec<Dim> gravity{};
   Real gravity_ramp_time = 0;
-  NodeStressPointTransfer transfer = NodeStressPointTransfer::Shepard;
-  int points_per_node = 0;  // OwnerAverage: stress-points owned by each node
+  bool cspm = false;  // CSPM-corrected stress divergence and velocity gradient
+  NodeStressPointTransfer transfer = NodeStressPointTransfer::Interpolation;
+  InterpolationMethod interpolation = InterpolationMethod::Shepard;  // the thesis's default (L1941)
+  int points_per_node = 0;                                           // OwnerAverage: stress-points per node
 };
 
 template <int Dim, class Material, class Kernel, class ExecSpace = DefaultExecSpace>
@@ -65,6 +74,9 @@ class StressParticleSolver {
       throw std::invalid_argument("StressParticleSolver: owner averaging needs points_per_node stress-points per node");
     const std::size_t n = nodes.size(), m = points.size();
     node_stress_ = Stress("nodes.interpolated_stress", n);
+    node_plastic_strain_ = ComponentField<1, memory_space>("nodes.interpolated_plastic_strain", n);
+    displacement_ = Vector("nodes.displacement", n);
+    u_old_ = Vector("rk4.u_old", n);
     u_stage_ = Vector("rk4.u_stage", n), u_acc_ = Vector("rk4.u_acc", n), u_rate_ = Vector("rk4.u_rate", n);
     s_stage_ = Stress("rk4.s_stage", m), s_acc_ = Stress("rk4.s_acc", m), s_rate_ = Stress("rk4.s_rate", m);
     e_stage_ = Scalar("rk4.e_stage", m), e_acc_ = Scalar("rk4.e_acc", m), e_rate_ = Scalar("rk4.e_rate", m);
@@ -76,15 +88,24 @@ class StressParticleSolver {
     node_to_points_ = build_neighbour_list(exec_, nodes_.position, point_grid, radius);
     point_to_nodes_ = build_neighbour_list(exec_, points_.position, node_grid, radius);
     node_to_nodes_ = build_neighbour_list(exec_, nodes_.position, node_grid, radius);
+    if (settings.cspm) {
+      node_cspm_ = TensorField<Dim, memory_space>("nodes.cspm_correction", n);
+      point_cspm_ = TensorField<Dim, memory_space>("stress_points.cspm_correction", m);
+      compute_cspm_correction(exec_, node_to_points_, nodes_.position, points_.position, points_.mass, points_.density,
+                              kernel_, node_cspm_);
+      compute_cspm_correction(exec_, point_to_nodes_, points_.position, nodes_.position, nodes_.mass, nodes_.density,
+                              kernel_, point_cspm_);
+    }
     if (m > 0) {
       auto rho0 = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Kokkos::subview(points_.density, 0));
       sound_speed_ = material_.sound_speed(rho0());
     }
     apply_node_constraints(exec_, constraints_, nodes_.velocity, node_stress_);
-    transfer(nodes_.velocity, points_.stress);
+    refresh_interpolated_fields();
   }
 
   void step() {
+    Kokkos::deep_copy(exec_, u_old_, nodes_.velocity);
     Kokkos::deep_copy(exec_, u_stage_, nodes_.velocity);
     Kokkos::deep_copy(exec_, s_stage_, points_.stress);
     Kokkos::deep_copy(exec_, e_stage_, points_.plastic_strain);
@@ -104,6 +125,7 @@ class StressParticleSolver {
       apply_node_constraints(exec_, constraints_, u, node_stress_);
       return_stresses_to_yield_surface<ExecSpace, Dim, memory_space>(exec_, sigma, eps, material_, t_next);
     }
+    integrate_displacement(exec_, displacement_, u_old_, nodes_.velocity, dt);
     ++steps_;
     time_ = static_cast<Real>(steps_) * dt;
     exec_.fence();
@@ -113,15 +135,27 @@ class StressParticleSolver {
   long steps() const { return steps_; }
   const NodeSet<Dim, memory_space>& nodes() const { return nodes_; }
   const StressPointSet<Dim, memory_space>& stress_points() const { return points_; }
-  /// Stress interpolated onto the nodes, and velocity onto the stress-points, as of the last RK4
-  /// stage. Call refresh_interpolated_fields() first to have them at the end-of-step state (output
-  /// only: every stage transfers afresh, so the step itself does not need it).
+  const Vector& displacement() const { return displacement_; }
+  /// Stress and plastic strain interpolated onto the nodes, and velocity onto the stress-points, as
+  /// of the last RK4 stage. Call refresh_interpolated_fields() first to have them at the end-of-step
+  /// state (output only: every stage transfers afresh, so the step itself does not need it).
   const Stress& node_stress() const { return node_stress_; }
+  const ComponentField<1, memory_space>& node_plastic_strain() const { return node_plastic_strain_; }
   void refresh_interpolated_fields() {
     transfer(nodes_.velocity, points_.stress);
+    apply_node_constraints(exec_, constraints_, nodes_.velocity, node_stress_);
+    const Kokkos::View<const Real**, Kokkos::LayoutLeft, memory_space> eps(points_.plastic_strain.data(),
+                                                                           points_.size(), 1);
+    if (settings_.transfer == NodeStressPointTransfer::OwnerAverage)
+      average_owned(exec_, settings_.points_per_node, eps, node_plastic_strain_);
+    else
+      interpolate(exec_, settings_.interpolation, node_to_points_, nodes_.position, points_.position, points_.mass,
+                  points_.density, kernel_, eps, node_plastic_strain_);
     exec_.fence();
   }
   Real sound_speed() const { return sound_speed_; }
+  const NeighbourList<memory_space>& node_to_stress_points() const { return node_to_points_; }
+  const NeighbourList<memory_space>& stress_point_to_nodes() const { return point_to_nodes_; }
 
  private:
   /// Step 1 of a stage: node velocities -> stress-points, stress-point stresses -> nodes.
@@ -131,20 +165,22 @@ class StressParticleSolver {
                         node_stress_);
       return;
     }
-    shepard_interpolate(exec_, point_to_nodes_, points_.position, nodes_.position, nodes_.mass, nodes_.density, kernel_,
-                        node_velocity, points_.velocity);
-    shepard_interpolate(exec_, node_to_points_, nodes_.position, points_.position, points_.mass, points_.density,
-                        kernel_, sp_stress, node_stress_);
+    interpolate(exec_, settings_.interpolation, point_to_nodes_, points_.position, nodes_.position, nodes_.mass,
+                nodes_.density, kernel_, node_velocity, points_.velocity);
+    interpolate(exec_, settings_.interpolation, node_to_points_, nodes_.position, points_.position, points_.mass,
+                points_.density, kernel_, sp_stress, node_stress_);
   }
 
   void evaluate_rates(Real t) {
     transfer(u_stage_, s_stage_);
-    const MomentumParameters<Dim> params = stage_momentum_parameters<Dim>(settings_, sound_speed_, t);
+    apply_node_constraints(exec_, constraints_, u_stage_, node_stress_);  // step 2: BCs on the node stress
+    MomentumParameters<Dim> params = stage_momentum_parameters<Dim>(settings_, sound_speed_, t);
+    params.cspm = settings_.cspm;
     compute_stress_particle_node_rates(exec_, node_to_points_, node_to_nodes_, nodes_.position, u_stage_, nodes_.mass,
                                        nodes_.density, node_stress_, points_.position, points_.mass, points_.density,
-                                       s_stage_, kernel_, params, u_rate_);
+                                       s_stage_, kernel_, params, u_rate_, node_cspm_);
     compute_velocity_gradient(exec_, point_to_nodes_, points_.position, points_.velocity, nodes_.position, u_stage_,
-                              nodes_.mass, nodes_.density, kernel_, sp_velocity_gradient_);
+                              nodes_.mass, nodes_.density, kernel_, sp_velocity_gradient_, point_cspm_);
     compute_stress_rate<ExecSpace, Dim, memory_space>(exec_, sp_velocity_gradient_, s_stage_, e_stage_, points_.density,
                                                       material_, t, s_rate_, e_rate_, r_rate_);
   }
@@ -157,7 +193,10 @@ class StressParticleSolver {
   StressParticleSettings<Dim> settings_;
   NodeConstraints<Dim, memory_space> constraints_;
   NeighbourList<memory_space> node_to_points_, point_to_nodes_, node_to_nodes_;
+  TensorField<Dim, memory_space> node_cspm_, point_cspm_;  // empty without CSPM
   Stress node_stress_;
+  ComponentField<1, memory_space> node_plastic_strain_;
+  Vector displacement_, u_old_;
   Vector u_stage_, u_acc_, u_rate_;
   Stress s_stage_, s_acc_, s_rate_;
   Scalar e_stage_, e_acc_, e_rate_, r_rate_;
