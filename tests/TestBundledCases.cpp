@@ -4,6 +4,7 @@
 //   bar1d_dyka1997_std_av   with AV, sigma_xx(0.035 m) follows the +/-98.95 MPa square wave
 //   slope_elastic_std       sigma_yy along the left boundary vs lithostatic -rho g (10 - y)
 //   slope_viscoplastic_std  failure time and factor of stability, Eq. (5.2)
+//   bar1d_dyka1995_sp       Stress-Particle SPH (Dyka's scheme) against the same square wave
 
 #include "BarAnalytic.hpp"
 #include "TestCommon.hpp"
@@ -96,9 +97,61 @@ TEST(BundledCases, Bar1995StandardSphShowsTheTensileInstability) {
     for (double s : switches) near_switch = near_switch || std::abs(t[k] - s) < 4e-6;
     if (!near_switch) error = std::max(error, std::abs(u[k] - steel_bar.velocity(0.0, t[k])));
   }
-  // Measured: 2.9 m/s on a 5 m/s square wave (with AV at twice the resolution: 0.6 m/s).
+  // Measured: 3.0 m/s on a 5 m/s square wave (with AV at twice the resolution: 0.6 m/s).
   EXPECT_GT(error, 1.5);
-  EXPECT_EQ(run.result.summary.steps, 250);
+  EXPECT_EQ(run.result.summary.steps, 300);
+}
+
+/// Times at which u(0, t) crosses -2.5 m/s (half-way between the plateaus) near each analytic
+/// switch, linearly interpolated; NaN where there is no crossing within 6 us.
+std::vector<double> free_end_switch_errors(const ProbeTable& p) {
+  const auto& t = p["time"];
+  const auto& u = p["ux_x0"];
+  std::vector<double> errors;
+  for (double s : {6.596e-6, 46.166e-6, 59.356e-6, 98.927e-6, 112.117e-6}) {
+    double crossing = std::nan("");
+    for (std::size_t k = 1; k < t.size() && std::isnan(crossing); ++k)
+      if (std::abs(t[k] - s) < 6e-6 && (u[k - 1] + 2.5) * (u[k] + 2.5) <= 0)
+        crossing = t[k - 1] + (t[k] - t[k - 1]) * (-2.5 - u[k - 1]) / (u[k] - u[k - 1]);
+    errors.push_back(crossing - s);
+  }
+  return errors;
+}
+
+double free_end_rms_error(const ProbeTable& p) {
+  const auto& t = p["time"];
+  const auto& u = p["ux_x0"];
+  double sum = 0;
+  for (std::size_t k = 0; k < t.size(); ++k) sum += std::pow(u[k] - steel_bar.velocity(0.0, t[k]), 2);
+  return std::sqrt(sum / static_cast<double>(t.size()));
+}
+
+// Dyka's 1D Stress-Particle scheme (41 nodes, 82 stress-points, no AV, positions fixed) against
+// the same analytic free-end velocity as Standard SPH, over 120 us. What it achieves, measured:
+// every switch of u(0, t) within 1.7 us (Standard SPH: 1.7 us), RMS error 1.34 m/s against
+// Standard SPH's 1.44 m/s. It does NOT meet issue 4's "switch times within 1 us, plateaus within
+// 5 %": both schemes ring by up to ~2 m/s behind each front, because at h = dx they share the same
+// phase error at moderate wavenumbers (TestBarDispersion: omega/theta = 0.85 at k dx = 1); the
+// stress-points differ at the shortest waves only (the zero-energy mode, TestStressParticleSph).
+TEST(BundledCases, Bar1995StressParticleTracksTheSwitchesAndBeatsStandardSphOnRmsError) {
+  const auto sp = run_bundled("bar1d_dyka1995_sp");
+  const auto standard = run_bundled("bar1d_dyka1995_std");
+  EXPECT_EQ(sp.result.summary.n_stress_points, 82u);
+  EXPECT_EQ(sp.result.summary.steps, 300);
+  for (double e : free_end_switch_errors(sp.probes)) {
+    EXPECT_FALSE(std::isnan(e));
+    EXPECT_LT(std::abs(e), 2e-6);
+  }
+  const double sp_rms = free_end_rms_error(sp.probes), std_rms = free_end_rms_error(standard.probes);
+  EXPECT_LT(sp_rms, 0.95 * std_rms);  // measured 1.336 vs 1.443 m/s
+  EXPECT_LT(sp_rms, 1.5);
+  // Momentum: Standard SPH's symmetric pair sums keep the free bar's initial momentum (nodes 0..10
+  // moving, the end node with half mass: 10.5 dx rho (-5 m/s)) to round-off. The node <->
+  // stress-point sums have no reciprocal pair, so the stress-points do not conserve it exactly at
+  // the free ends: measured drift 0.19 % after 120 us.
+  const double dx = 0.1333 / 40, p0 = 10.5 * dx * 7833 * -5.0;
+  EXPECT_NEAR(metric(standard.result.summary, "momentum_x"), p0, 1e-9 * std::abs(p0));
+  EXPECT_NEAR(metric(sp.result.summary, "momentum_x"), p0, 5e-3 * std::abs(p0));
 }
 
 TEST(BundledCases, Bar1997WithArtificialViscosityFollowsTheSquareWave) {

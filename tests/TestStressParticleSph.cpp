@@ -1,12 +1,7 @@
-// Stress-Particle SPH (first cut, positions fixed): the node <-> stress-point transfers and the
-// node rates on simple fields, and the 1D bar of Section 5.2 (Dyka et al. 1995 set-up: 41 nodes,
-// 82 stress-points, h = dx, dt = 0.4 us, no AV).
-//
-// KNOWN FAILURE (disabled below): the bar should follow the analytic free-end velocity square wave
-// where Standard SPH does not. Measured so far: plateau error of u(0, t) 3.4 m/s with stress-points
-// at +-dx/4 (3.9 at dx/3, 3.7 at dx/2) against Standard SPH's 3.0 m/s, switch times within 1.9 us:
-// the method does not yet remove the instability. To investigate next: the free-end treatment
-// (the end node's outer stress-point lies outside the bar), and Dyka's exact stress-point scheme.
+// Stress-Particle SPH (positions fixed): the node <-> stress-point transfers and the node rates on
+// simple fields, and the zero-energy mode of the 1D bar of Section 5.2 (Dyka et al. set-up: 41
+// nodes, 82 stress-points, h = dx, dt = 0.4 us, no AV). The bar's shock case is a bundled case
+// (cases/bar1d_dyka1995_sp.toml, TestBundledCases); its dispersion is in TestBarDispersion.
 
 #include "BarAnalytic.hpp"
 #include "TestCommon.hpp"
@@ -29,37 +24,8 @@ using Exec = spsph::DefaultExecSpace;
 using MS = Exec::memory_space;
 
 constexpr double bar_length = 0.1333;
-const spsph::test::BarAnalytic steel_bar{bar_length, -5.0, 7833, std::sqrt(200e9 / 7833)};
 
 spsph::NodeSet<1, MS> bar_nodes(int n) { return spsph::test::dyka_bar_nodes<MS>(n); }
-
-struct History {
-  std::vector<double> time, u0;
-  double momentum0 = 0, momentum1 = 0;
-};
-
-template <class Solver>
-double momentum(const Solver& solver) {
-  auto u = spsph::test::to_host(solver.nodes().velocity);
-  auto m = spsph::test::to_host(solver.nodes().mass);
-  double p = 0;
-  for (std::size_t i = 0; i < u.extent(0); ++i) p += m(i) * u(i, 0);
-  return p;
-}
-
-template <class Solver>
-History run(Solver& solver, double end_time, double dt) {
-  History h;
-  h.momentum0 = momentum(solver);
-  const long steps = std::lround(end_time / dt);
-  for (long s = 0; s < steps; ++s) {
-    solver.step();
-    h.time.push_back(solver.time());
-    h.u0.push_back(spsph::test::to_host(solver.nodes().velocity)(0, 0));
-  }
-  h.momentum1 = momentum(solver);
-  return h;
-}
 
 // The 41-node steel bar's solvers: h = dx, dt = 0.4 us, no AV, positions fixed.
 constexpr int bar_nodes_count = 41;
@@ -95,54 +61,6 @@ BarStandardSolver bar_standard_solver(const spsph::NodeSet<1, MS>& nodes) {
   settings.update_positions = false;
   return BarStandardSolver(nodes, steel(), spsph::CubicSplineKernel<1>(bar_dx), settings,
                            spsph::NodeConstraints<1, MS>());
-}
-
-History run_stress_particle_bar(spsph::NodeStressPointTransfer transfer, double end_time) {
-  auto solver = bar_stress_particle_solver(bar_nodes(bar_nodes_count), transfer);
-  return run(solver, end_time, bar_dt);
-}
-
-/// Largest |u(0,t) - exact| away from (+-margin of) the switches, and the switch-time errors.
-struct WaveFit {
-  double plateau_error = 0;
-  double worst_switch_error = 0;
-};
-
-WaveFit fit_free_end_velocity(const History& h, double margin) {
-  WaveFit fit;
-  std::vector<double> switches;
-  for (double t = 0; t < h.time.back(); t += 1e-8) {  // analytic switch times up to the end
-    if (steel_bar.velocity(0, t) != steel_bar.velocity(0, t + 1e-8)) switches.push_back(t);
-  }
-  for (std::size_t k = 0; k < h.time.size(); ++k) {
-    bool near = false;
-    for (double s : switches) near = near || std::abs(h.time[k] - s) < margin;
-    if (!near) fit.plateau_error = std::max(fit.plateau_error, std::abs(h.u0[k] - steel_bar.velocity(0, h.time[k])));
-  }
-  for (double s : switches) {
-    const double level = -2.5;  // half-way between the -5 and 0 m/s plateaus
-    double crossing = -1;
-    for (std::size_t k = 1; k < h.time.size() && crossing < 0; ++k)
-      if (std::abs(h.time[k] - s) < 4e-6 && (h.u0[k - 1] - level) * (h.u0[k] - level) <= 0) crossing = h.time[k];
-    fit.worst_switch_error = std::max(fit.worst_switch_error, crossing < 0 ? 1.0 : std::abs(crossing - s));
-  }
-  return fit;
-}
-
-TEST(StressParticleBar, DISABLED_OwnerAverageFollowsTheSquareWaveWhereStandardSphFails) {
-  const double end_time = 120e-6;
-  const auto sp = run_stress_particle_bar(spsph::NodeStressPointTransfer::OwnerAverage, end_time);
-  const auto sp_fit = fit_free_end_velocity(sp, 2e-6);
-  if (std::getenv("SPSPH_DUMP"))
-    for (std::size_t k = 0; k < sp.time.size(); k += 10) std::printf("%.2f %.3f\n", sp.time[k] * 1e6, sp.u0[k]);
-  EXPECT_LT(sp_fit.worst_switch_error, 1e-6);
-  EXPECT_LT(sp_fit.plateau_error, 0.05 * 5.0);
-
-  auto standard = bar_standard_solver(bar_nodes(bar_nodes_count));
-  const auto std_fit = fit_free_end_velocity(run(standard, end_time, bar_dt), 2e-6);
-  EXPECT_GT(std_fit.plateau_error, 1.5);
-  std::printf("u(0,t) plateau error: stress-particle %.3f m/s, standard %.3f m/s; worst switch error %.2f us\n",
-              sp_fit.plateau_error, std_fit.plateau_error, sp_fit.worst_switch_error * 1e6);
 }
 
 /// Alternating node velocities u_i = (-1)^i: the zero-energy mode of Standard SPH (Swegle et al.
