@@ -7,6 +7,7 @@
 //   bar1d_dyka1995_sp       Stress-Particle SPH (Dyka's scheme) against the same square wave
 
 #include "BarAnalytic.hpp"
+#include "BundledCaseRun.hpp"
 #include "TestCommon.hpp"
 
 #include <spsph/io/CaseFile.hpp>
@@ -22,56 +23,10 @@
 
 namespace {
 
+using spsph::test::metric;
+using spsph::test::ProbeTable;
+using spsph::test::run_bundled;
 namespace fs = std::filesystem;
-
-struct ProbeTable {
-  std::vector<std::string> names;
-  std::map<std::string, std::vector<double>> columns;
-  const std::vector<double>& operator[](const std::string& n) const { return columns.at(n); }
-};
-
-ProbeTable read_probes(const fs::path& file) {
-  std::ifstream in(file);
-  ProbeTable t;
-  std::string line;
-  std::getline(in, line);
-  std::stringstream header(line);
-  for (std::string name; std::getline(header, name, ',');) t.names.push_back(name);
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    std::string cell;
-    for (const auto& name : t.names) {
-      std::getline(row, cell, ',');
-      t.columns[name].push_back(std::stod(cell));
-    }
-  }
-  return t;
-}
-
-struct CaseRun {
-  spsph::RunResult result;
-  ProbeTable probes;
-};
-
-CaseRun run_bundled(const std::string& name) {
-  const auto config = spsph::io::parse_case_file(fs::path(SPSPH_SOURCE_DIR) / "cases" / (name + ".toml"));
-  spsph::RunOptions options;
-  options.output_directory = fs::temp_directory_path() / ("spsph_case_" + name);
-  fs::remove_all(options.output_directory);
-  CaseRun run{spsph::run_case(config, options), {}};
-  run.probes = read_probes(options.output_directory / "probes.csv");
-  EXPECT_TRUE(fs::exists(options.output_directory / "output.h5"));
-  EXPECT_TRUE(fs::exists(options.output_directory / "output.xmf"));
-  EXPECT_TRUE(fs::exists(options.output_directory / "summary.json"));
-  return run;
-}
-
-double metric(const spsph::io::RunSummary& s, const std::string& key) {
-  for (const auto& [k, v] : s.metrics)
-    if (k == key) return v;
-  ADD_FAILURE() << "no metric " << key;
-  return std::nan("");
-}
 
 const spsph::test::BarAnalytic steel_bar{0.1333, -5.0, 7833, std::sqrt(200e9 / 7833)};
 

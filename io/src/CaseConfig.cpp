@@ -35,4 +35,16 @@ const char* to_string(StressPointTransfer t) {
   return "unknown";
 }
 
+const char* to_string(StressPointCspm c) {
+  switch (c) {
+    case StressPointCspm::Both:
+      return "both";
+    case StressPointCspm::Divergence:
+      return "divergence";
+    case StressPointCspm::VelocityGradient:
+      return "velocity_gradient";
+  }
+  return "unknown";
+}
+
 }  // namespace spsph::io

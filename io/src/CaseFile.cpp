@@ -655,7 +655,7 @@ StressPointConfig read_stress_points(Reader& r, Section& top, int dim) {
   const toml::table* t = top.table("stress_points");
   if (!t) return sp;
   sp.given = true;
-  Section s(r, *t, "stress_points", {"approach", "configuration", "offset", "interpolation"});
+  Section s(r, *t, "stress_points", {"approach", "configuration", "offset", "interpolation", "cspm"});
   if (const auto a = s.choice("approach", {"inside", "outside"})) {
     sp.approach = *a == 0 ? StressPointApproach::Inside : StressPointApproach::Outside;
     if (!s.has("configuration")) sp.configuration = *a == 0 ? "SP2" : "IIB";
@@ -664,6 +664,8 @@ StressPointConfig read_stress_points(Reader& r, Section& top, int dim) {
   sp.offset = s.number("offset", sp.offset);
   if (const auto m = s.choice("interpolation", {"shepard", "average", "mls", "owner_average"}))
     sp.transfer = static_cast<StressPointTransfer>(*m);
+  if (const auto c = s.choice("cspm", {"both", "divergence", "velocity_gradient"}))
+    sp.cspm = static_cast<StressPointCspm>(*c);
   return sp;
 }
 

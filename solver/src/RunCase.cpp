@@ -344,7 +344,8 @@ std::string method_description(const io::CaseConfig& config) {
   if (config.method.method == io::Method::StandardSph) return "standard_sph";
   const auto& sp = config.stress_points;
   return std::string("stress_particle_sph, ") + io::to_string(sp.approach) + " " + sp.configuration + ", " +
-         io::to_string(sp.transfer) + " transfer" + (config.method.cspm ? ", CSPM" : "");
+         io::to_string(sp.transfer) + " transfer" +
+         (config.method.cspm ? std::string(", CSPM (") + io::to_string(sp.cspm) + ")" : std::string());
 }
 
 /// Nearest particle (host positions) to `point`; returns its index and distance.
@@ -666,7 +667,9 @@ RunResult run_stress_particle(const io::CaseConfig& config, const RunOptions& op
   settings.damping = config.method.damping;
   for (int d = 0; d < Dim; ++d) settings.gravity[d] = config.gravity.acceleration[d];
   settings.gravity_ramp_time = config.gravity.ramp_time;
-  settings.cspm = config.method.cspm;
+  const auto which = config.stress_points.cspm;
+  settings.cspm_divergence = config.method.cspm && which != io::StressPointCspm::VelocityGradient;
+  settings.cspm_velocity_gradient = config.method.cspm && which != io::StressPointCspm::Divergence;
   switch (config.stress_points.transfer) {
     case io::StressPointTransfer::OwnerAverage:
       settings.transfer = NodeStressPointTransfer::OwnerAverage;

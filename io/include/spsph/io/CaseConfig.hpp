@@ -95,6 +95,8 @@ struct MethodConfig {
 /// Stress-points of Stress-Particle SPH (Section 4.8; `[stress_points]` in a case file).
 enum class StressPointApproach { Inside, Outside };
 enum class StressPointTransfer { Shepard, Average, Mls, OwnerAverage };
+/// Which gradients method.cspm corrects in Stress-Particle SPH.
+enum class StressPointCspm { Both, Divergence, VelocityGradient };
 
 struct StressPointConfig {
   bool given = false;  // a [stress_points] table was present
@@ -107,6 +109,9 @@ struct StressPointConfig {
   /// Average (4.123)-(4.124), linear MLS (4.127)-(4.137), or owner_average (outside approach only:
   /// owner's velocity, mean of the owned stresses; Dyka's 1D scheme).
   StressPointTransfer transfer = StressPointTransfer::Shepard;
+  /// With method.cspm: correct the node stress divergence and the stress-point velocity gradient
+  /// (both, the thesis's choice), or only one of them.
+  StressPointCspm cspm = StressPointCspm::Both;
 };
 
 struct TimeConfig {

@@ -10,5 +10,6 @@ const char* to_string(MaterialModel m);
 const char* to_string(DensityMode m);
 const char* to_string(StressPointApproach a);
 const char* to_string(StressPointTransfer t);
+const char* to_string(StressPointCspm c);
 
 }  // namespace spsph::io

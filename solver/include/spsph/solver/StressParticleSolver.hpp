@@ -8,8 +8,11 @@
 //   4. velocity gradient on the stress-points (4.153), then Jaumann + material rate there;
 //   5. stage update of u (nodes) and sigma, eps_p (stress-points); velocity constraints and the
 //      stress return on the new stage state.
-// Optional CSPM (Eqs. (4.79)-(4.81)) corrects both gradients: the node's from its stress-point
-// neighbours, the stress-point's from its node neighbours.
+// Optional CSPM (Eqs. (4.79)-(4.81)) corrects the stress divergence on the nodes (from their
+// stress-point neighbours) and/or the velocity gradient on the stress-points (from their node
+// neighbours). The thesis corrects both (Section 5.3); measured here, correcting both makes the
+// corner of a free top face and a symmetry face unstable for SP2/SP3 under plastic flow (the
+// viscoplastic slope, TestStressParticleSlopes), while either one alone is stable.
 //
 // Positions are held fixed (the small-displacement cases of Chapter 5): neighbour lists and CSPM
 // matrices are built once. Node displacements are still integrated, s += dt (u^n + u^{n+1}) / 2
@@ -45,7 +48,8 @@ struct StressParticleSettings {
   Real damping = 0;
   Vec<Dim> gravity{};
   Real gravity_ramp_time = 0;
-  bool cspm = false;  // CSPM-corrected stress divergence and velocity gradient
+  bool cspm_divergence = false;         // CSPM-corrected stress divergence on the nodes
+  bool cspm_velocity_gradient = false;  // CSPM-corrected velocity gradient on the stress-points
   NodeStressPointTransfer transfer = NodeStressPointTransfer::Interpolation;
   InterpolationMethod interpolation = InterpolationMethod::Shepard;  // the thesis's default (L1941)
   int points_per_node = 0;                                           // OwnerAverage: stress-points per node
@@ -88,11 +92,13 @@ class StressParticleSolver {
     node_to_points_ = build_neighbour_list(exec_, nodes_.position, point_grid, radius);
     point_to_nodes_ = build_neighbour_list(exec_, points_.position, node_grid, radius);
     node_to_nodes_ = build_neighbour_list(exec_, nodes_.position, node_grid, radius);
-    if (settings.cspm) {
+    if (settings.cspm_divergence) {
       node_cspm_ = TensorField<Dim, memory_space>("nodes.cspm_correction", n);
-      point_cspm_ = TensorField<Dim, memory_space>("stress_points.cspm_correction", m);
       compute_cspm_correction(exec_, node_to_points_, nodes_.position, points_.position, points_.mass, points_.density,
                               kernel_, node_cspm_);
+    }
+    if (settings.cspm_velocity_gradient) {
+      point_cspm_ = TensorField<Dim, memory_space>("stress_points.cspm_correction", m);
       compute_cspm_correction(exec_, point_to_nodes_, points_.position, nodes_.position, nodes_.mass, nodes_.density,
                               kernel_, point_cspm_);
     }
@@ -175,7 +181,7 @@ class StressParticleSolver {
     transfer(u_stage_, s_stage_);
     apply_node_constraints(exec_, constraints_, u_stage_, node_stress_);  // step 2: BCs on the node stress
     MomentumParameters<Dim> params = stage_momentum_parameters<Dim>(settings_, sound_speed_, t);
-    params.cspm = settings_.cspm;
+    params.cspm = settings_.cspm_divergence;
     compute_stress_particle_node_rates(exec_, node_to_points_, node_to_nodes_, nodes_.position, u_stage_, nodes_.mass,
                                        nodes_.density, node_stress_, points_.position, points_.mass, points_.density,
                                        s_stage_, kernel_, params, u_rate_, node_cspm_);
