@@ -47,4 +47,16 @@ const char* to_string(StressPointCspm c) {
   return "unknown";
 }
 
+const char* to_string(StressPointMotionRule m) {
+  switch (m) {
+    case StressPointMotionRule::Fixed:
+      return "fixed";
+    case StressPointMotionRule::FollowNode:
+      return "follow_node";
+    case StressPointMotionRule::InterpolatedVelocity:
+      return "interpolated_velocity";
+  }
+  return "unknown";
+}
+
 }  // namespace spsph::io

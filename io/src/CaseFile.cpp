@@ -655,7 +655,7 @@ StressPointConfig read_stress_points(Reader& r, Section& top, int dim) {
   const toml::table* t = top.table("stress_points");
   if (!t) return sp;
   sp.given = true;
-  Section s(r, *t, "stress_points", {"approach", "configuration", "offset", "interpolation", "cspm"});
+  Section s(r, *t, "stress_points", {"approach", "configuration", "offset", "interpolation", "cspm", "motion"});
   if (const auto a = s.choice("approach", {"inside", "outside"})) {
     sp.approach = *a == 0 ? StressPointApproach::Inside : StressPointApproach::Outside;
     if (!s.has("configuration")) sp.configuration = *a == 0 ? "SP2" : "IIB";
@@ -666,6 +666,10 @@ StressPointConfig read_stress_points(Reader& r, Section& top, int dim) {
     sp.transfer = static_cast<StressPointTransfer>(*m);
   if (const auto c = s.choice("cspm", {"both", "divergence", "velocity_gradient"}))
     sp.cspm = static_cast<StressPointCspm>(*c);
+  if (const auto mo = s.choice("motion", {"fixed", "follow_node", "interpolated_velocity"})) {
+    sp.motion = static_cast<StressPointMotionRule>(*mo);
+    sp.motion_given = true;
+  }
   return sp;
 }
 
@@ -735,6 +739,10 @@ CaseConfig convert(Reader& r, const toml::table& root, const std::string& defaul
   c.material = read_material(r, top, c.dim);
   c.method = read_method(r, top);
   c.stress_points = read_stress_points(r, top, c.dim);
+  if (!c.stress_points.motion_given && c.method.update_positions)
+    c.stress_points.motion = c.stress_points.approach == StressPointApproach::Outside
+                                 ? StressPointMotionRule::FollowNode
+                                 : StressPointMotionRule::InterpolatedVelocity;
   c.time = read_time(r, top);
 
   if (const toml::table* g = top.table("gravity")) {
@@ -899,6 +907,14 @@ void validate(const CaseConfig& c, const Locator& where) {
     if (!(sp.offset > 0 && sp.offset <= 0.5))
       fail("stress_points.offset",
            "must satisfy 0 < offset <= 0.5 (r = offset dx, Eq. (4.138)); got " + fmt(sp.offset));
+    if (me.update_positions && sp.motion == StressPointMotionRule::Fixed)
+      fail("stress_points.motion",
+           "\"fixed\" contradicts method.update_positions = true; use \"follow_node\" or "
+           "\"interpolated_velocity\"");
+    if (!me.update_positions && sp.motion != StressPointMotionRule::Fixed)
+      fail("stress_points.motion", "stress-points move only with method.update_positions = true");
+    if (inside && sp.motion == StressPointMotionRule::FollowNode)
+      fail("stress_points.motion", "follow_node needs the outside approach (inside stress-points have no owner node)");
     if (inside && sp.transfer == StressPointTransfer::OwnerAverage)
       fail("stress_points.interpolation",
            "owner_average needs the outside approach (inside stress-points have no owner)");

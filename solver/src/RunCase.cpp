@@ -345,7 +345,8 @@ std::string method_description(const io::CaseConfig& config) {
   const auto& sp = config.stress_points;
   return std::string("stress_particle_sph, ") + io::to_string(sp.approach) + " " + sp.configuration + ", " +
          io::to_string(sp.transfer) + " transfer" +
-         (config.method.cspm ? std::string(", CSPM (") + io::to_string(sp.cspm) + ")" : std::string());
+         (config.method.cspm ? std::string(", CSPM (") + io::to_string(sp.cspm) + ")" : std::string()) +
+         (config.method.update_positions ? std::string(", stress-points ") + io::to_string(sp.motion) : std::string());
 }
 
 /// Nearest particle (host positions) to `point`; returns its index and distance.
@@ -667,6 +668,19 @@ RunResult run_stress_particle(const io::CaseConfig& config, const RunOptions& op
   settings.damping = config.method.damping;
   for (int d = 0; d < Dim; ++d) settings.gravity[d] = config.gravity.acceleration[d];
   settings.gravity_ramp_time = config.gravity.ramp_time;
+  settings.update_positions = config.method.update_positions;
+  settings.xsph_epsilon = config.method.xsph_epsilon;
+  switch (config.stress_points.motion) {
+    case io::StressPointMotionRule::Fixed:
+      settings.point_motion = StressPointMotion::Fixed;
+      break;
+    case io::StressPointMotionRule::FollowNode:
+      settings.point_motion = StressPointMotion::FollowNode;
+      break;
+    case io::StressPointMotionRule::InterpolatedVelocity:
+      settings.point_motion = StressPointMotion::InterpolatedVelocity;
+      break;
+  }
   const auto which = config.stress_points.cspm;
   settings.cspm_divergence = config.method.cspm && which != io::StressPointCspm::VelocityGradient;
   settings.cspm_velocity_gradient = config.method.cspm && which != io::StressPointCspm::Divergence;
@@ -758,12 +772,6 @@ void check_case_supported(const io::CaseConfig& config) {
     throw CaseSetupError(config.source + ": " + key + ": " + problem);
   };
   const auto& me = config.method;
-  if (me.update_positions)
-    refuse("method.update_positions",
-           "stress_particle_sph holds nodes and stress-points fixed so far (stress-point motion is not implemented "
-           "yet); set method.update_positions = false (its default for this method)");
-  if (me.xsph_epsilon > 0)
-    refuse("method.xsph_epsilon", "needs moving positions, which stress_particle_sph lacks so far");
   if (me.density == io::DensityMode::Continuity)
     refuse("method.density", "stress_particle_sph supports constant density only (as in every thesis case)");
   if (config.stress_points.approach == io::StressPointApproach::Inside)

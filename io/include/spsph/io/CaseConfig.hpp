@@ -97,6 +97,8 @@ enum class StressPointApproach { Inside, Outside };
 enum class StressPointTransfer { Shepard, Average, Mls, OwnerAverage };
 /// Which gradients method.cspm corrects in Stress-Particle SPH.
 enum class StressPointCspm { Both, Divergence, VelocityGradient };
+/// How stress-points move when method.update_positions is on (Section 6.0 (A), (D)).
+enum class StressPointMotionRule { Fixed, FollowNode, InterpolatedVelocity };
 
 struct StressPointConfig {
   bool given = false;  // a [stress_points] table was present
@@ -112,6 +114,12 @@ struct StressPointConfig {
   /// With method.cspm: correct the node stress divergence and the stress-point velocity gradient
   /// (both, the thesis's choice), or only one of them.
   StressPointCspm cspm = StressPointCspm::Both;
+  /// fixed (positions never change; needs method.update_positions = false), follow_node (fixed
+  /// offset from the owner node; outside approach), interpolated_velocity (Eq. (4.113) with the
+  /// interpolated velocity). Default: fixed without update_positions, else follow_node (outside) or
+  /// interpolated_velocity (inside).
+  StressPointMotionRule motion = StressPointMotionRule::Fixed;
+  bool motion_given = false;
 };
 
 struct TimeConfig {

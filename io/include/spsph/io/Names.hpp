@@ -11,5 +11,6 @@ const char* to_string(DensityMode m);
 const char* to_string(StressPointApproach a);
 const char* to_string(StressPointTransfer t);
 const char* to_string(StressPointCspm c);
+const char* to_string(StressPointMotionRule m);
 
 }  // namespace spsph::io

@@ -14,18 +14,27 @@
 // corner of a free top face and a symmetry face unstable for SP2/SP3 under plastic flow (the
 // viscoplastic slope, TestStressParticleSlopes), while either one alone is stable.
 //
-// Positions are held fixed (the small-displacement cases of Chapter 5): neighbour lists and CSPM
-// matrices are built once. Node displacements are still integrated, s += dt (u^n + u^{n+1}) / 2
-// (Eq. (4.113) without moving the particles), for output and probes.
+// Positions change once per step, after RK4 (or never: the small-displacement cases of Chapter 5).
+// Neighbour lists (with a Verlet skin), CSPM matrices, transfer weights and kernel gradients are
+// refreshed once per step (InterpolationWeights.hpp) and shared by the four stages, each of which is
+// two fused loops, one over the nodes and one over the stress-points (StressParticleStage.hpp).
+//
+// Motion (Sections 4.9, 6.0): nodes by Eq. (4.113), x += dt (u^n + u^{n+1}) / 2, or XSPH (4.115);
+// stress-points either follow their node at a fixed offset (outside approach, algorithm (A) of
+// Section 6.0, the Chapter 6 default) or move with their interpolated velocity by Eq. (4.113)
+// (algorithm (D), the inside approach's update). With positions fixed, node displacements are
+// still integrated by Eq. (4.113) for output.
 
 #include <spsph/core/NodeSet.hpp>
 #include <spsph/core/StressPointSet.hpp>
 #include <spsph/kernels/CspmCorrection.hpp>
+#include <spsph/kernels/InterpolationWeights.hpp>
 #include <spsph/kernels/NeighbourList.hpp>
 #include <spsph/kernels/NodeConstraints.hpp>
 #include <spsph/kernels/NodeStressPointInterpolation.hpp>
 #include <spsph/kernels/PositionUpdate.hpp>
 #include <spsph/kernels/StressParticleRates.hpp>
+#include <spsph/kernels/StressParticleStage.hpp>
 #include <spsph/kernels/StressRate.hpp>
 #include <spsph/kernels/VelocityGradient.hpp>
 #include <spsph/solver/Rk4.hpp>
@@ -34,6 +43,12 @@
 #include <stdexcept>
 
 namespace spsph {
+
+enum class StressPointMotion {
+  Fixed,                 // positions never change
+  FollowNode,            // x_sp = x_owner + d_sp, d_sp the initial offset (outside approach)
+  InterpolatedVelocity,  // x_sp += dt (u_sp^n + u_sp^{n+1}) / 2, u_sp interpolated from the nodes
+};
 
 enum class NodeStressPointTransfer {
   Interpolation,  // Average, SPH-CSPM (Shepard) or MLS, per StressParticleSettings::interpolation
@@ -53,6 +68,10 @@ struct StressParticleSettings {
   NodeStressPointTransfer transfer = NodeStressPointTransfer::Interpolation;
   InterpolationMethod interpolation = InterpolationMethod::Shepard;  // the thesis's default (L1941)
   int points_per_node = 0;                                           // OwnerAverage: stress-points per node
+  bool update_positions = false;  // move the nodes (Eq. (4.113), or XSPH with xsph_epsilon > 0)
+  Real xsph_epsilon = 0;
+  StressPointMotion point_motion = StressPointMotion::Fixed;  // must not be Fixed when nodes move
+  Real neighbour_skin = 0.1;  // Verlet skin, fraction of the support radius (moving positions only)
 };
 
 template <int Dim, class Material, class Kernel, class ExecSpace = DefaultExecSpace>
@@ -76,6 +95,9 @@ class StressParticleSolver {
     if (settings.transfer == NodeStressPointTransfer::OwnerAverage &&
         (settings.points_per_node < 1 || points.size() != nodes.size() * settings.points_per_node))
       throw std::invalid_argument("StressParticleSolver: owner averaging needs points_per_node stress-points per node");
+    if (settings.update_positions == (settings.point_motion == StressPointMotion::Fixed))
+      throw std::invalid_argument(
+          "StressParticleSolver: moving nodes need a stress-point motion, and fixed nodes StressPointMotion::Fixed");
     const std::size_t n = nodes.size(), m = points.size();
     node_stress_ = Stress("nodes.interpolated_stress", n);
     node_plastic_strain_ = ComponentField<1, memory_space>("nodes.interpolated_plastic_strain", n);
@@ -84,24 +106,26 @@ class StressParticleSolver {
     u_stage_ = Vector("rk4.u_stage", n), u_acc_ = Vector("rk4.u_acc", n), u_rate_ = Vector("rk4.u_rate", n);
     s_stage_ = Stress("rk4.s_stage", m), s_acc_ = Stress("rk4.s_acc", m), s_rate_ = Stress("rk4.s_rate", m);
     e_stage_ = Scalar("rk4.e_stage", m), e_acc_ = Scalar("rk4.e_acc", m), e_rate_ = Scalar("rk4.e_rate", m);
-    r_rate_ = Scalar("rk4.r_rate", m);
-    sp_velocity_gradient_ = TensorField<Dim, memory_space>("stress_points.velocity_gradient", m);
-    const Real radius = kernel.support_radius();
-    const auto node_grid = build_cell_grid(exec_, nodes_.position, radius);
-    const auto point_grid = build_cell_grid(exec_, points_.position, radius);
-    node_to_points_ = build_neighbour_list(exec_, nodes_.position, point_grid, radius);
-    point_to_nodes_ = build_neighbour_list(exec_, points_.position, node_grid, radius);
-    node_to_nodes_ = build_neighbour_list(exec_, nodes_.position, node_grid, radius);
-    if (settings.cspm_divergence) {
-      node_cspm_ = TensorField<Dim, memory_space>("nodes.cspm_correction", n);
-      compute_cspm_correction(exec_, node_to_points_, nodes_.position, points_.position, points_.mass, points_.density,
-                              kernel_, node_cspm_);
+    displacement_scratch_ = Vector("nodes.displacement_scratch", n);
+    if (settings.point_motion == StressPointMotion::FollowNode) {
+      auto owner = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), points_.owner);
+      for (std::size_t j = 0; j < m; ++j)
+        if (owner(j) < 0)
+          throw std::invalid_argument(
+              "StressParticleSolver: follow-the-node motion needs owned (outside) stress-points");
+      point_offset_ = Vector("stress_points.offset", m);
+      const auto xp = points_.position, xn = nodes_.position, offset = point_offset_, own = points_.owner;
+      Kokkos::parallel_for(
+          "spsph::stress_point_offsets", Kokkos::RangePolicy<ExecSpace>(exec_, 0, m), KOKKOS_LAMBDA(const int j) {
+            for (int d = 0; d < Dim; ++d) offset(j, d) = xp(j, d) - xn(own(j), d);
+          });
     }
-    if (settings.cspm_velocity_gradient) {
-      point_cspm_ = TensorField<Dim, memory_space>("stress_points.cspm_correction", m);
-      compute_cspm_correction(exec_, point_to_nodes_, points_.position, nodes_.position, nodes_.mass, nodes_.density,
-                              kernel_, point_cspm_);
+    if (settings.point_motion == StressPointMotion::InterpolatedVelocity) {
+      sp_velocity_old_ = Vector("stress_points.velocity_old", m);
     }
+    node_position_at_build_ = Vector("nodes.position_at_build", n);
+    point_position_at_build_ = Vector("stress_points.position_at_build", m);
+    refresh_geometry(true);
     if (m > 0) {
       auto rho0 = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Kokkos::subview(points_.density, 0));
       sound_speed_ = material_.sound_speed(rho0());
@@ -131,7 +155,10 @@ class StressParticleSolver {
       apply_node_constraints(exec_, constraints_, u, node_stress_);
       return_stresses_to_yield_surface<ExecSpace, Dim, memory_space>(exec_, sigma, eps, material_, t_next);
     }
-    integrate_displacement(exec_, displacement_, u_old_, nodes_.velocity, dt);
+    if (settings_.update_positions)
+      move_particles(dt);
+    else
+      integrate_displacement(exec_, displacement_, u_old_, nodes_.velocity, dt);
     ++steps_;
     time_ = static_cast<Real>(steps_) * dt;
     exec_.fence();
@@ -148,47 +175,105 @@ class StressParticleSolver {
   const Stress& node_stress() const { return node_stress_; }
   const ComponentField<1, memory_space>& node_plastic_strain() const { return node_plastic_strain_; }
   void refresh_interpolated_fields() {
-    transfer(nodes_.velocity, points_.stress);
+    apply_interpolation_weights(exec_, point_to_nodes_, point_pairs_.phi, nodes_.velocity, points_.velocity);
+    apply_interpolation_weights(exec_, node_to_points_, node_pairs_.phi, points_.stress, node_stress_);
     apply_node_constraints(exec_, constraints_, nodes_.velocity, node_stress_);
     const Kokkos::View<const Real**, Kokkos::LayoutLeft, memory_space> eps(points_.plastic_strain.data(),
                                                                            points_.size(), 1);
-    if (settings_.transfer == NodeStressPointTransfer::OwnerAverage)
-      average_owned(exec_, settings_.points_per_node, eps, node_plastic_strain_);
-    else
-      interpolate(exec_, settings_.interpolation, node_to_points_, nodes_.position, points_.position, points_.mass,
-                  points_.density, kernel_, eps, node_plastic_strain_);
+    apply_interpolation_weights(exec_, node_to_points_, node_pairs_.phi, eps, node_plastic_strain_);
     exec_.fence();
   }
   Real sound_speed() const { return sound_speed_; }
   const NeighbourList<memory_space>& node_to_stress_points() const { return node_to_points_; }
   const NeighbourList<memory_space>& stress_point_to_nodes() const { return point_to_nodes_; }
+  /// How often the neighbour lists were rebuilt (once at construction, then when a skin ran out).
+  long neighbour_list_builds() const { return list_builds_; }
 
  private:
-  /// Step 1 of a stage: node velocities -> stress-points, stress-point stresses -> nodes.
-  void transfer(const Vector& node_velocity, const Stress& sp_stress) {
-    if (settings_.transfer == NodeStressPointTransfer::OwnerAverage) {
-      transfer_by_owner(exec_, points_.owner, settings_.points_per_node, node_velocity, points_.velocity, sp_stress,
-                        node_stress_);
-      return;
+  /// Neighbour lists (rebuilt when `force` or when a particle moved more than half the skin since
+  /// the last build), then everything that depends on positions: CSPM matrices, transfer weights,
+  /// kernel gradients.
+  void refresh_geometry(bool force) {
+    const Real support = kernel_.support_radius();
+    const Real skin = settings_.update_positions ? settings_.neighbour_skin * support : Real(0);
+    const Real radius = support + skin;
+    if (force || 2 * math::max(max_displacement(exec_, nodes_.position, node_position_at_build_),
+                               max_displacement(exec_, points_.position, point_position_at_build_)) >
+                     skin) {
+      const auto node_grid = build_cell_grid(exec_, nodes_.position, radius);
+      const auto point_grid = build_cell_grid(exec_, points_.position, radius);
+      update_neighbour_list(exec_, node_to_points_, nodes_.position, point_grid, radius, SelfPairs::Include);
+      update_neighbour_list(exec_, point_to_nodes_, points_.position, node_grid, radius, SelfPairs::Include);
+      update_neighbour_list(exec_, node_to_nodes_, nodes_.position, node_grid, radius, SelfPairs::Include);
+      Kokkos::deep_copy(exec_, node_position_at_build_, nodes_.position);
+      Kokkos::deep_copy(exec_, point_position_at_build_, points_.position);
+      ++list_builds_;
     }
-    interpolate(exec_, settings_.interpolation, point_to_nodes_, points_.position, nodes_.position, nodes_.mass,
-                nodes_.density, kernel_, node_velocity, points_.velocity);
-    interpolate(exec_, settings_.interpolation, node_to_points_, nodes_.position, points_.position, points_.mass,
-                points_.density, kernel_, sp_stress, node_stress_);
+    const std::size_t n = nodes_.size(), m = points_.size();
+    if (settings_.cspm_divergence) {
+      if (node_cspm_.extent(0) != n) node_cspm_ = TensorField<Dim, memory_space>("nodes.cspm_correction", n);
+      compute_cspm_correction(exec_, node_to_points_, nodes_.position, points_.position, points_.mass, points_.density,
+                              kernel_, node_cspm_);
+    }
+    if (settings_.cspm_velocity_gradient) {
+      if (point_cspm_.extent(0) != m) point_cspm_ = TensorField<Dim, memory_space>("stress_points.cspm_correction", m);
+      compute_cspm_correction(exec_, point_to_nodes_, points_.position, nodes_.position, nodes_.mass, nodes_.density,
+                              kernel_, point_cspm_);
+    }
+    InterpolationWeights<memory_space> node_phi, point_phi;
+    if (settings_.transfer == NodeStressPointTransfer::OwnerAverage) {
+      node_phi = compute_owner_weights(exec_, node_to_points_, points_.owner, true);
+      point_phi = compute_owner_weights(exec_, point_to_nodes_, points_.owner, false);
+    } else {
+      node_phi = compute_interpolation_weights(exec_, settings_.interpolation, node_to_points_, nodes_.position,
+                                               points_.position, points_.mass, points_.density, kernel_);
+      point_phi = compute_interpolation_weights(exec_, settings_.interpolation, point_to_nodes_, points_.position,
+                                                nodes_.position, nodes_.mass, nodes_.density, kernel_);
+    }
+    node_pairs_ = make_transfer_pair_cache(exec_, node_to_points_, nodes_.position, points_.position, kernel_, node_phi,
+                                           node_cspm_);
+    point_pairs_ = make_transfer_pair_cache(exec_, point_to_nodes_, points_.position, nodes_.position, kernel_,
+                                            point_phi, point_cspm_);
   }
 
+  /// The once-per-step move: nodes by Eq. (4.113) or XSPH, stress-points by their motion rule, then
+  /// the geometry refresh.
+  void move_particles(Real dt) {
+    if (settings_.point_motion == StressPointMotion::InterpolatedVelocity) {  // u_sp^n and u_sp^{n+1}
+      apply_interpolation_weights(exec_, point_to_nodes_, point_pairs_.phi, u_old_, sp_velocity_old_);
+      apply_interpolation_weights(exec_, point_to_nodes_, point_pairs_.phi, nodes_.velocity, points_.velocity);
+    }
+    update_positions(exec_, node_to_nodes_, nodes_.position, nodes_.velocity, u_old_, nodes_.mass, nodes_.density,
+                     kernel_, dt, settings_.xsph_epsilon, true, displacement_, displacement_scratch_);
+    if (settings_.point_motion == StressPointMotion::FollowNode) {
+      const auto xp = points_.position, xn = nodes_.position, offset = point_offset_;
+      const auto own = points_.owner;
+      Kokkos::parallel_for(
+          "spsph::follow_the_node", Kokkos::RangePolicy<ExecSpace>(exec_, 0, points_.size()),
+          KOKKOS_LAMBDA(const int j) {
+            for (int d = 0; d < Dim; ++d) xp(j, d) = xn(own(j), d) + offset(j, d);
+          });
+    } else {
+      const auto xp = points_.position, u0 = sp_velocity_old_, u1 = points_.velocity;
+      Kokkos::parallel_for(
+          "spsph::move_stress_points", Kokkos::RangePolicy<ExecSpace>(exec_, 0, points_.size()),
+          KOKKOS_LAMBDA(const int j) {
+            for (int d = 0; d < Dim; ++d) xp(j, d) += Real(0.5) * dt * (u0(j, d) + u1(j, d));
+          });
+    }
+    refresh_geometry(false);
+  }
+
+  /// One stage's rates: the node loop (stress transfer, BCs, momentum) and the stress-point loop
+  /// (velocity transfer, velocity gradient, constitutive rate).
   void evaluate_rates(Real t) {
-    transfer(u_stage_, s_stage_);
-    apply_node_constraints(exec_, constraints_, u_stage_, node_stress_);  // step 2: BCs on the node stress
     MomentumParameters<Dim> params = stage_momentum_parameters<Dim>(settings_, sound_speed_, t);
     params.cspm = settings_.cspm_divergence;
-    compute_stress_particle_node_rates(exec_, node_to_points_, node_to_nodes_, nodes_.position, u_stage_, nodes_.mass,
-                                       nodes_.density, node_stress_, points_.position, points_.mass, points_.density,
-                                       s_stage_, kernel_, params, u_rate_, node_cspm_);
-    compute_velocity_gradient(exec_, point_to_nodes_, points_.position, points_.velocity, nodes_.position, u_stage_,
-                              nodes_.mass, nodes_.density, kernel_, sp_velocity_gradient_, point_cspm_);
-    compute_stress_rate<ExecSpace, Dim, memory_space>(exec_, sp_velocity_gradient_, s_stage_, e_stage_, points_.density,
-                                                      material_, t, s_rate_, e_rate_, r_rate_);
+    stress_particle_node_stage(exec_, node_to_points_, node_pairs_, node_to_nodes_, nodes_.position, u_stage_,
+                               nodes_.mass, nodes_.density, points_.mass, points_.density, s_stage_, constraints_,
+                               kernel_, params, node_stress_, u_rate_);
+    stress_particle_point_stage(exec_, point_to_nodes_, point_pairs_, u_stage_, nodes_.mass, nodes_.density, s_stage_,
+                                e_stage_, material_, t, points_.velocity, s_rate_, e_rate_);
   }
 
   ExecSpace exec_;
@@ -200,13 +285,16 @@ class StressParticleSolver {
   NodeConstraints<Dim, memory_space> constraints_;
   NeighbourList<memory_space> node_to_points_, point_to_nodes_, node_to_nodes_;
   TensorField<Dim, memory_space> node_cspm_, point_cspm_;  // empty without CSPM
+  TransferPairCache<Dim, memory_space> node_pairs_, point_pairs_;
+  Vector node_position_at_build_, point_position_at_build_, point_offset_, sp_velocity_old_;
+  Vector displacement_scratch_;
+  long list_builds_ = 0;
   Stress node_stress_;
   ComponentField<1, memory_space> node_plastic_strain_;
   Vector displacement_, u_old_;
   Vector u_stage_, u_acc_, u_rate_;
   Stress s_stage_, s_acc_, s_rate_;
-  Scalar e_stage_, e_acc_, e_rate_, r_rate_;
-  TensorField<Dim, memory_space> sp_velocity_gradient_;
+  Scalar e_stage_, e_acc_, e_rate_;
   Real sound_speed_ = 0;
   Real time_ = 0;
   long steps_ = 0;

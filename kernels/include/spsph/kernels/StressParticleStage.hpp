@@ -1,0 +1,173 @@
+#pragma once
+// The two loops of one Stress-Particle SPH RK4 stage (Section 4.9), each fusing a transfer with the
+// rates that consume it, over pair data cached once while positions are fixed:
+//
+//   stress_particle_node_stage  (per node i, over its stress-point neighbours j)
+//     sigma_i = sum phi_ij sigma_j                         transfer, Eqs. (4.124)-(4.137)
+//     zero-stress constraints on sigma_i                   (traction-free faces, symmetry)
+//     du_i/dt = sum m_j (sigma_i / rho_i^2 + sigma_j / rho_j^2) . grad W_ij        Eq. (4.152)
+//               [CSPM: (1/rho_i) sum V_j (sigma_j - sigma_i) . grad~W_ij]
+//               - AV over node pairs + b - mu_d u_i
+//   stress_particle_point_stage (per stress-point j, over its node neighbours i)
+//     u_j = sum phi_ji u_i                                 transfer
+//     (grad u)_j = sum V_i (u_i - u_j) grad(~)W_ji         Eq. (4.153)
+//     dsigma_j/dt = Jaumann + material rate, deps_p/dt     (StressRate.hpp)
+//
+// The two loops read only stage inputs, so their order does not matter; each target is a gather
+// (no atomics), so results are identical for any thread count. Same terms as the separate kernels
+// (ShepardInterpolation, StressParticleRates, VelocityGradient, StressRate), which TestStressParticleStage
+// compares against.
+
+#include <spsph/kernels/CspmCorrection.hpp>
+#include <spsph/kernels/InterpolationWeights.hpp>
+#include <spsph/kernels/MomentumRate.hpp>
+#include <spsph/kernels/NeighbourList.hpp>
+#include <spsph/kernels/NodeConstraints.hpp>
+#include <spsph/kernels/StressRate.hpp>
+#include <spsph/kernels/VelocityGradient.hpp>
+
+namespace spsph {
+
+/// Per-pair data of a fixed list: the transfer weight phi and the kernel gradient grad_i W_ij, raw
+/// and (when a CSPM correction is given) corrected.
+template <int Dim, class MemorySpace>
+struct TransferPairCache {
+  InterpolationWeights<MemorySpace> phi;
+  Kokkos::View<Real* [Dim], Kokkos::LayoutRight, MemorySpace> grad_w;       // raw
+  Kokkos::View<Real* [Dim], Kokkos::LayoutRight, MemorySpace> grad_w_cspm;  // corrected (= raw without CSPM)
+};
+
+template <class ExecSpace, int Dim, class MemorySpace, class Kernel>
+TransferPairCache<Dim, MemorySpace> make_transfer_pair_cache(
+    const ExecSpace& exec, const NeighbourList<MemorySpace>& list, const VectorField<Dim, MemorySpace>& target_position,
+    const nondeduced_t<VectorField<Dim, MemorySpace>>& source_position, const Kernel& kernel,
+    const InterpolationWeights<MemorySpace>& phi, const nondeduced_t<TensorField<Dim, MemorySpace>>& cspm_correction) {
+  TransferPairCache<Dim, MemorySpace> cache;
+  cache.phi = phi;
+  cache.grad_w = decltype(cache.grad_w)("spsph::transfer_pairs.grad_w", list.num_pairs());
+  cache.grad_w_cspm = cspm_correction.extent(0) == 0
+                          ? cache.grad_w
+                          : decltype(cache.grad_w)("spsph::transfer_pairs.grad_w_cspm", list.num_pairs());
+  const auto raw = cache.grad_w, corrected = cache.grad_w_cspm;
+  const bool cspm = cspm_correction.extent(0) != 0;
+  Kokkos::parallel_for(
+      "spsph::transfer_pair_cache", Kokkos::RangePolicy<ExecSpace>(exec, 0, list.num_targets()),
+      KOKKOS_LAMBDA(const int i) {
+        for (int k = list.begin(i); k < list.end(i); ++k) {
+          const auto pair = pair_geometry<Dim>(target_position, i, source_position, list.neighbour(k));
+          const auto dw = kernel.gradient(pair.xij, pair.r);
+          const auto dwc = corrected_gradient<Dim>(dw, cspm_correction, i);
+          for (int d = 0; d < Dim; ++d) {
+            raw(k, d) = dw[d];
+            if (cspm) corrected(k, d) = dwc[d];
+          }
+        }
+      });
+  return cache;
+}
+
+/// Node loop of a stage: writes the transferred node stress (with the zero-stress constraints
+/// applied) and the node acceleration. `node_to_nodes` is only read when AV is on.
+template <class ExecSpace, int Dim, class MemorySpace, class Kernel, class StressView>
+void stress_particle_node_stage(const ExecSpace& exec, const NeighbourList<MemorySpace>& to_points,
+                                const TransferPairCache<Dim, MemorySpace>& pairs,
+                                const NeighbourList<MemorySpace>& node_to_nodes,
+                                const VectorField<Dim, MemorySpace>& node_position,
+                                const nondeduced_t<VectorField<Dim, MemorySpace>>& node_velocity,
+                                const nondeduced_t<ScalarField<MemorySpace>>& node_mass,
+                                const nondeduced_t<ScalarField<MemorySpace>>& node_density,
+                                const nondeduced_t<ScalarField<MemorySpace>>& sp_mass,
+                                const nondeduced_t<ScalarField<MemorySpace>>& sp_density, const StressView& sp_stress,
+                                const NodeConstraints<Dim, MemorySpace>& constraints, const Kernel& kernel,
+                                const MomentumParameters<Dim>& params, const StressView& node_stress,
+                                const nondeduced_t<VectorField<Dim, MemorySpace>>& acceleration) {
+  MomentumParameters<Dim> stress_only = params;  // the stress term alone over node-stress-point pairs
+  stress_only.av_alpha = stress_only.av_beta = 0;
+  MomentumParameters<Dim> viscosity_only = params;  // AV alone over node-node pairs (zero stresses)
+  viscosity_only.cspm = false;
+  const bool use_av = params.av_alpha > 0 || params.av_beta > 0;
+  const bool constrained = constraints.any;
+  const int ncomp = StressLayout<Dim>::count;
+  const auto phi = pairs.phi;
+  const auto grad_w = pairs.grad_w, grad_w_cspm = pairs.grad_w_cspm;
+  Kokkos::parallel_for(
+      "spsph::stress_particle_node_stage", Kokkos::RangePolicy<ExecSpace>(exec, 0, node_position.extent(0)),
+      KOKKOS_LAMBDA(const int i) {
+        Real sigma[StressLayout<Dim>::count] = {};
+        for (int k = to_points.begin(i); k < to_points.end(i); ++k) {
+          const int j = to_points.neighbour(k);
+          for (int c = 0; c < ncomp; ++c) sigma[c] += phi(k) * sp_stress(j, c);
+        }
+        if (constrained) {
+          const std::uint32_t mask = constraints.zero_stress_mask(i);
+          for (int c = 0; c < ncomp; ++c)
+            if (mask & (1u << c)) sigma[c] = 0;
+        }
+        for (int c = 0; c < ncomp; ++c) node_stress(i, c) = sigma[c];
+        Real si[Dim][Dim], sj[Dim][Dim], zero[Dim][Dim] = {};
+        load_stress_matrix<Dim>(node_stress, i, si);
+        const Real rho_i = node_density(i);
+        Real acc[Dim] = {};
+        const Vec<Dim> none{};
+        for (int k = to_points.begin(i); k < to_points.end(i); ++k) {
+          const int j = to_points.neighbour(k);
+          Vec<Dim> dw, dwc;
+          for (int d = 0; d < Dim; ++d) dw[d] = grad_w(k, d), dwc[d] = grad_w_cspm(k, d);
+          load_stress_matrix<Dim>(sp_stress, j, sj);
+          accumulate_momentum_pair<Dim>(stress_only, si, sj, rho_i, sp_density(j), sp_mass(j), none, none, 0, dw, dwc,
+                                        acc);
+        }
+        if (use_av)
+          for (int k = node_to_nodes.begin(i); k < node_to_nodes.end(i); ++k) {
+            const int j = node_to_nodes.neighbour(k);
+            if (j == i) continue;
+            const auto pair = pair_geometry<Dim>(node_position, i, node_position, j);
+            const auto dw = kernel.gradient(pair.xij, pair.r);
+            Vec<Dim> uij;
+            for (int d = 0; d < Dim; ++d) uij[d] = node_velocity(i, d) - node_velocity(j, d);
+            accumulate_momentum_pair<Dim>(viscosity_only, zero, zero, rho_i, node_density(j), node_mass(j), uij,
+                                          pair.xij, pair.r * pair.r, dw, dw, acc);
+          }
+        finish_acceleration<Dim>(params, node_velocity, i, acc);
+        for (int a = 0; a < Dim; ++a) acceleration(i, a) = acc[a];
+      });
+}
+
+/// Stress-point loop of a stage: writes the transferred stress-point velocity and the stress and
+/// plastic-strain rates. The velocity gradient uses pairs.grad_w_cspm (the corrected gradient when
+/// the cache was built with a CSPM correction).
+template <class ExecSpace, int Dim, class MemorySpace, class Material, class StressView>
+void stress_particle_point_stage(
+    const ExecSpace& exec, const NeighbourList<MemorySpace>& to_nodes, const TransferPairCache<Dim, MemorySpace>& pairs,
+    const VectorField<Dim, MemorySpace>& node_velocity, const nondeduced_t<ScalarField<MemorySpace>>& node_mass,
+    const nondeduced_t<ScalarField<MemorySpace>>& node_density, const StressView& sp_stress,
+    const nondeduced_t<ScalarField<MemorySpace>>& sp_plastic, const Material& material, Real time,
+    const nondeduced_t<VectorField<Dim, MemorySpace>>& sp_velocity, const StressView& stress_rate,
+    const nondeduced_t<ScalarField<MemorySpace>>& plastic_strain_rate) {
+  const auto phi = pairs.phi;
+  const auto grad_w = pairs.grad_w_cspm;
+  Kokkos::parallel_for(
+      "spsph::stress_particle_point_stage", Kokkos::RangePolicy<ExecSpace>(exec, 0, to_nodes.num_targets()),
+      KOKKOS_LAMBDA(const int j) {
+        Real u[Dim] = {};
+        for (int k = to_nodes.begin(j); k < to_nodes.end(j); ++k) {
+          const int i = to_nodes.neighbour(k);
+          for (int d = 0; d < Dim; ++d) u[d] += phi(k) * node_velocity(i, d);
+        }
+        for (int d = 0; d < Dim; ++d) sp_velocity(j, d) = u[d];
+        Real grad[Dim][Dim] = {};
+        for (int k = to_nodes.begin(j); k < to_nodes.end(j); ++k) {
+          const int i = to_nodes.neighbour(k);
+          Vec<Dim> uij, dw;
+          for (int d = 0; d < Dim; ++d) uij[d] = node_velocity(i, d) - u[d], dw[d] = grad_w(k, d);
+          accumulate_velocity_gradient_pair<Dim>(node_mass(i) / node_density(i), uij, dw, grad);
+        }
+        Real eps_p_rate = 0;
+        const SymTensor rate =
+            constitutive_rate<Dim>(material, load_stress<Dim>(sp_stress, j), grad, sp_plastic(j), time, eps_p_rate);
+        store_stress<Dim>(stress_rate, j, rate);
+        plastic_strain_rate(j) = eps_p_rate;
+      });
+}
+
+}  // namespace spsph

@@ -1,0 +1,132 @@
+// Stress-point motion (Section 6.0 (A) follow-the-node and (D) interpolated velocity): a free
+// block in rigid translation must translate exactly, nodes and stress-points alike, through several
+// neighbour-list rebuilds, and stay stress-free; a case with small displacements gives the same
+// answer with and without moving the particles.
+
+#include "BundledCaseRun.hpp"
+#include "TestCommon.hpp"
+
+#include <spsph/core/Lattice.hpp>
+#include <spsph/core/SmoothingKernel.hpp>
+#include <spsph/core/StressPointLayout.hpp>
+#include <spsph/core/materials/LinearElastic.hpp>
+#include <spsph/solver/StressParticleSolver.hpp>
+
+#include <cmath>
+
+namespace {
+
+using spsph::Real;
+using Exec = spsph::DefaultExecSpace;
+using MS = Exec::memory_space;
+
+constexpr double dx = 0.1, u_x = 0.3, u_y = -0.2;
+
+spsph::LatticeBlock<2> block() {
+  spsph::LatticeBlock<2> b;
+  b.count = {10, 8};
+  b.spacing = dx;
+  b.density = 2000;
+  return b;
+}
+
+struct Translation {
+  double node_error = 0, point_error = 0, max_stress = 0;
+  long builds = 0;
+};
+
+Translation translate(bool outside, spsph::StressPointMotion motion, spsph::InterpolationMethod method) {
+  auto nodes = spsph::make_lattice_nodes<2, MS>(block());
+  auto v = Kokkos::create_mirror_view(nodes.velocity);
+  for (std::size_t i = 0; i < nodes.size(); ++i) v(i, 0) = u_x, v(i, 1) = u_y;
+  Kokkos::deep_copy(nodes.velocity, v);
+  auto points = outside ? spsph::make_outside_stress_points<2, MS>(nodes, dx, spsph::OutsideConfiguration::IIB)
+                        : spsph::make_inside_stress_points<2, MS>(block(), spsph::InsideConfiguration::SP2);
+  // Copies (to_host may alias host-space Views, which move with the particles).
+  const auto x0 = Kokkos::create_mirror(nodes.position);
+  const auto p0 = Kokkos::create_mirror(points.position);
+  Kokkos::deep_copy(x0, nodes.position);
+  Kokkos::deep_copy(p0, points.position);
+  spsph::LinearElastic soil;
+  soil.young_modulus = 1e6;
+  soil.poisson_ratio = 0.3;
+  spsph::StressParticleSettings<2> settings;
+  settings.smoothing_length = 1.2 * dx;
+  settings.dt = 0.01;  // moves 0.36 dx per step: a rebuild every few steps (skin 0.1 x 2.4 dx)
+  settings.update_positions = true;
+  settings.point_motion = motion;
+  settings.interpolation = method;
+  settings.cspm_velocity_gradient = settings.cspm_divergence = true;
+  spsph::StressParticleSolver<2, spsph::LinearElastic, spsph::CubicSplineKernel<2>, Exec> solver(
+      nodes, points, soil, spsph::CubicSplineKernel<2>(settings.smoothing_length), settings,
+      spsph::NodeConstraints<2, MS>());
+  for (int s = 0; s < 40; ++s) solver.step();
+  const double t = solver.time();
+  Translation r;
+  const auto x = spsph::test::to_host(solver.nodes().position);
+  const auto p = spsph::test::to_host(solver.stress_points().position);
+  const auto sigma = spsph::test::to_host(solver.stress_points().stress);
+  for (std::size_t i = 0; i < x.extent(0); ++i)
+    r.node_error =
+        std::max({r.node_error, std::abs(x(i, 0) - x0(i, 0) - u_x * t), std::abs(x(i, 1) - x0(i, 1) - u_y * t)});
+  for (std::size_t j = 0; j < p.extent(0); ++j) {
+    r.point_error =
+        std::max({r.point_error, std::abs(p(j, 0) - p0(j, 0) - u_x * t), std::abs(p(j, 1) - p0(j, 1) - u_y * t)});
+    for (int c = 0; c < 4; ++c) r.max_stress = std::max(r.max_stress, std::abs(sigma(j, c)));
+  }
+  r.builds = solver.neighbour_list_builds();
+  return r;
+}
+
+TEST(StressParticleMotion, FollowTheNodeTranslatesRigidly) {
+  const auto r = translate(true, spsph::StressPointMotion::FollowNode, spsph::InterpolationMethod::Shepard);
+  EXPECT_LT(r.node_error, 1e-12);
+  EXPECT_LT(r.point_error, 1e-12);
+  EXPECT_LT(r.max_stress, 1e-6);  // Pa, against E = 1 MPa: no spurious strain from the motion
+  EXPECT_GT(r.builds, 5);         // the lists were rebuilt on the way (moved 4.8 support radii)
+}
+
+TEST(StressParticleMotion, InterpolatedVelocityTranslatesRigidlyForEveryInterpolation) {
+  for (const auto method :
+       {spsph::InterpolationMethod::Shepard, spsph::InterpolationMethod::Average, spsph::InterpolationMethod::Mls})
+    for (const bool outside : {false, true}) {
+      const auto r = translate(outside, spsph::StressPointMotion::InterpolatedVelocity, method);
+      // Round-off: MLS's moment-matrix solves leave ~1e-11 m and ~5e-5 Pa (3e-11 of E u t / dx).
+      EXPECT_LT(r.node_error, 1e-10) << spsph::to_string(method);
+      EXPECT_LT(r.point_error, 1e-10) << spsph::to_string(method);
+      EXPECT_LT(r.max_stress, 1e-3) << spsph::to_string(method);
+      EXPECT_GT(r.builds, 5);
+    }
+}
+
+TEST(StressParticleMotion, FixedNodesNeedFixedStressPointsAndViceVersa) {
+  auto nodes = spsph::make_lattice_nodes<2, MS>(block());
+  auto points = spsph::make_inside_stress_points<2, MS>(block(), spsph::InsideConfiguration::SP2);
+  spsph::StressParticleSettings<2> settings;
+  settings.dt = 1e-3;
+  settings.smoothing_length = dx;
+  settings.update_positions = true;  // but point_motion stays Fixed
+  using Solver = spsph::StressParticleSolver<2, spsph::LinearElastic, spsph::CubicSplineKernel<2>, Exec>;
+  EXPECT_THROW(Solver(nodes, points, spsph::LinearElastic(), spsph::CubicSplineKernel<2>(dx), settings,
+                      spsph::NodeConstraints<2, MS>()),
+               std::invalid_argument);
+  settings.point_motion = spsph::StressPointMotion::FollowNode;  // inside stress-points have no owner
+  EXPECT_THROW(Solver(nodes, points, spsph::LinearElastic(), spsph::CubicSplineKernel<2>(dx), settings,
+                      spsph::NodeConstraints<2, MS>()),
+               std::invalid_argument);
+}
+
+// The elastic slope moves about 1 cm on 10 m: moving the particles changes the answer by far less
+// than the discretisation error (measured: sigma_yy at (0, 5) -100.56 vs -100.63 kPa, top settlement
+// 1.0332 vs 1.0347 cm).
+TEST(StressParticleMotion, ElasticSlopeWithMovingParticlesMatchesTheFixedRun) {
+  const auto fixed = spsph::test::run_bundled("slope_elastic_sp", {}, "slope_motion_fixed");
+  const auto moving =
+      spsph::test::run_bundled("slope_elastic_sp", {"method.update_positions=true"}, "slope_motion_moving");
+  for (const char* probe : {"syy_x0_y2p5", "syy_x0_y5", "syy_x0_y7p5"})
+    EXPECT_NEAR(moving.probes[probe].back(), fixed.probes[probe].back(), 0.005 * std::abs(fixed.probes[probe].back()))
+        << probe;
+  EXPECT_NEAR(moving.probes["disp_x0_y10"].back(), fixed.probes["disp_x0_y10"].back(), 0.01 * 0.0103);
+}
+
+}  // namespace
