@@ -77,18 +77,29 @@ void compute_mls_weights(const ExecSpace& exec, const NeighbourList<MemorySpace>
 
 }  // namespace detail
 
-/// Weights of `method` for `list` (targets at target_position, sources at source_position).
+/// (Re)allocates `phi` when it cannot hold the list's pairs (moving particles reuse the storage).
+template <class MemorySpace>
+void reserve_weights(InterpolationWeights<MemorySpace>& phi, std::size_t pairs) {
+  if (phi.extent(0) < pairs)
+    phi = InterpolationWeights<MemorySpace>(
+        Kokkos::view_alloc("spsph::interpolation_weights", Kokkos::WithoutInitializing), pairs);
+}
+
+/// Weights of `method` for `list` (targets at target_position, sources at source_position), into
+/// `phi` (reallocated only when too small).
 template <class ExecSpace, int Dim, class MemorySpace, class Kernel>
-InterpolationWeights<MemorySpace> compute_interpolation_weights(
-    const ExecSpace& exec, InterpolationMethod method, const NeighbourList<MemorySpace>& list,
-    const VectorField<Dim, MemorySpace>& target_position,
-    const nondeduced_t<VectorField<Dim, MemorySpace>>& source_position,
-    const nondeduced_t<ScalarField<MemorySpace>>& source_mass,
-    const nondeduced_t<ScalarField<MemorySpace>>& source_density, const Kernel& kernel) {
-  InterpolationWeights<MemorySpace> phi("spsph::interpolation_weights", list.num_pairs());
+void compute_interpolation_weights(const ExecSpace& exec, InterpolationMethod method,
+                                   const NeighbourList<MemorySpace>& list,
+                                   const VectorField<Dim, MemorySpace>& target_position,
+                                   const nondeduced_t<VectorField<Dim, MemorySpace>>& source_position,
+                                   const nondeduced_t<ScalarField<MemorySpace>>& source_mass,
+                                   const nondeduced_t<ScalarField<MemorySpace>>& source_density, const Kernel& kernel,
+                                   InterpolationWeights<MemorySpace>& phi_out) {
+  reserve_weights(phi_out, list.num_pairs());
+  const auto phi = phi_out;
   if (method == InterpolationMethod::Mls) {
     detail::compute_mls_weights(exec, list, target_position, source_position, kernel, phi);
-    return phi;
+    return;
   }
   const bool shepard = method == InterpolationMethod::Shepard;
   Kokkos::parallel_for(
@@ -105,6 +116,18 @@ InterpolationWeights<MemorySpace> compute_interpolation_weights(
         const Real inv = sum > 0 ? 1 / sum : Real(0);
         for (int k = list.begin(i); k < list.end(i); ++k) phi(k) *= inv;
       });
+}
+
+template <class ExecSpace, int Dim, class MemorySpace, class Kernel>
+InterpolationWeights<MemorySpace> compute_interpolation_weights(
+    const ExecSpace& exec, InterpolationMethod method, const NeighbourList<MemorySpace>& list,
+    const VectorField<Dim, MemorySpace>& target_position,
+    const nondeduced_t<VectorField<Dim, MemorySpace>>& source_position,
+    const nondeduced_t<ScalarField<MemorySpace>>& source_mass,
+    const nondeduced_t<ScalarField<MemorySpace>>& source_density, const Kernel& kernel) {
+  InterpolationWeights<MemorySpace> phi;
+  compute_interpolation_weights(exec, method, list, target_position, source_position, source_mass, source_density,
+                                kernel, phi);
   return phi;
 }
 
@@ -113,9 +136,11 @@ InterpolationWeights<MemorySpace> compute_interpolation_weights(
 /// stress-points in the list) on the pairs with the node's own stress-points, so sigma_i = their
 /// mean. The owner lies within the support (r = l dx < 2h), so it is always in the list.
 template <class ExecSpace, class MemorySpace>
-InterpolationWeights<MemorySpace> compute_owner_weights(const ExecSpace& exec, const NeighbourList<MemorySpace>& list,
-                                                        const IndexField<MemorySpace>& owner, bool targets_are_nodes) {
-  InterpolationWeights<MemorySpace> phi("spsph::owner_weights", list.num_pairs());
+void compute_owner_weights(const ExecSpace& exec, const NeighbourList<MemorySpace>& list,
+                           const IndexField<MemorySpace>& owner, bool targets_are_nodes,
+                           InterpolationWeights<MemorySpace>& phi_out) {
+  reserve_weights(phi_out, list.num_pairs());
+  const auto phi = phi_out;
   Kokkos::parallel_for(
       "spsph::owner_weights", Kokkos::RangePolicy<ExecSpace>(exec, 0, list.num_targets()), KOKKOS_LAMBDA(const int i) {
         int owned = 0;
@@ -128,6 +153,13 @@ InterpolationWeights<MemorySpace> compute_owner_weights(const ExecSpace& exec, c
         const Real inv = owned > 0 ? Real(1) / owned : Real(0);
         for (int k = list.begin(i); k < list.end(i); ++k) phi(k) *= inv;
       });
+}
+
+template <class ExecSpace, class MemorySpace>
+InterpolationWeights<MemorySpace> compute_owner_weights(const ExecSpace& exec, const NeighbourList<MemorySpace>& list,
+                                                        const IndexField<MemorySpace>& owner, bool targets_are_nodes) {
+  InterpolationWeights<MemorySpace> phi;
+  compute_owner_weights(exec, list, owner, targets_are_nodes, phi);
   return phi;
 }
 

@@ -37,19 +37,26 @@ struct TransferPairCache {
   Kokkos::View<Real* [Dim], Kokkos::LayoutRight, MemorySpace> grad_w_cspm;  // corrected (= raw without CSPM)
 };
 
+/// Fills `cache` for `list` (storage reallocated only when too small); `phi` is stored as given.
 template <class ExecSpace, int Dim, class MemorySpace, class Kernel>
-TransferPairCache<Dim, MemorySpace> make_transfer_pair_cache(
-    const ExecSpace& exec, const NeighbourList<MemorySpace>& list, const VectorField<Dim, MemorySpace>& target_position,
-    const nondeduced_t<VectorField<Dim, MemorySpace>>& source_position, const Kernel& kernel,
-    const InterpolationWeights<MemorySpace>& phi, const nondeduced_t<TensorField<Dim, MemorySpace>>& cspm_correction) {
-  TransferPairCache<Dim, MemorySpace> cache;
-  cache.phi = phi;
-  cache.grad_w = decltype(cache.grad_w)("spsph::transfer_pairs.grad_w", list.num_pairs());
-  cache.grad_w_cspm = cspm_correction.extent(0) == 0
-                          ? cache.grad_w
-                          : decltype(cache.grad_w)("spsph::transfer_pairs.grad_w_cspm", list.num_pairs());
-  const auto raw = cache.grad_w, corrected = cache.grad_w_cspm;
+void update_transfer_pair_cache(const ExecSpace& exec, const NeighbourList<MemorySpace>& list,
+                                const VectorField<Dim, MemorySpace>& target_position,
+                                const nondeduced_t<VectorField<Dim, MemorySpace>>& source_position,
+                                const Kernel& kernel, const InterpolationWeights<MemorySpace>& phi,
+                                const nondeduced_t<TensorField<Dim, MemorySpace>>& cspm_correction,
+                                TransferPairCache<Dim, MemorySpace>& cache) {
+  using GradView = decltype(cache.grad_w);
   const bool cspm = cspm_correction.extent(0) != 0;
+  cache.phi = phi;
+  if (cache.grad_w.extent(0) < list.num_pairs())
+    cache.grad_w =
+        GradView(Kokkos::view_alloc("spsph::transfer_pairs.grad_w", Kokkos::WithoutInitializing), list.num_pairs());
+  if (!cspm)
+    cache.grad_w_cspm = cache.grad_w;
+  else if (cache.grad_w_cspm.extent(0) < list.num_pairs() || cache.grad_w_cspm.data() == cache.grad_w.data())
+    cache.grad_w_cspm = GradView(Kokkos::view_alloc("spsph::transfer_pairs.grad_w_cspm", Kokkos::WithoutInitializing),
+                                 list.num_pairs());
+  const auto raw = cache.grad_w, corrected = cache.grad_w_cspm;
   Kokkos::parallel_for(
       "spsph::transfer_pair_cache", Kokkos::RangePolicy<ExecSpace>(exec, 0, list.num_targets()),
       KOKKOS_LAMBDA(const int i) {
@@ -63,6 +70,15 @@ TransferPairCache<Dim, MemorySpace> make_transfer_pair_cache(
           }
         }
       });
+}
+
+template <class ExecSpace, int Dim, class MemorySpace, class Kernel>
+TransferPairCache<Dim, MemorySpace> make_transfer_pair_cache(
+    const ExecSpace& exec, const NeighbourList<MemorySpace>& list, const VectorField<Dim, MemorySpace>& target_position,
+    const nondeduced_t<VectorField<Dim, MemorySpace>>& source_position, const Kernel& kernel,
+    const InterpolationWeights<MemorySpace>& phi, const nondeduced_t<TensorField<Dim, MemorySpace>>& cspm_correction) {
+  TransferPairCache<Dim, MemorySpace> cache;
+  update_transfer_pair_cache(exec, list, target_position, source_position, kernel, phi, cspm_correction, cache);
   return cache;
 }
 

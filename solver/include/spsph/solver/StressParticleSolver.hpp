@@ -220,20 +220,19 @@ class StressParticleSolver {
       compute_cspm_correction(exec_, point_to_nodes_, points_.position, nodes_.position, nodes_.mass, nodes_.density,
                               kernel_, point_cspm_);
     }
-    InterpolationWeights<memory_space> node_phi, point_phi;
     if (settings_.transfer == NodeStressPointTransfer::OwnerAverage) {
-      node_phi = compute_owner_weights(exec_, node_to_points_, points_.owner, true);
-      point_phi = compute_owner_weights(exec_, point_to_nodes_, points_.owner, false);
+      compute_owner_weights(exec_, node_to_points_, points_.owner, true, node_phi_);
+      compute_owner_weights(exec_, point_to_nodes_, points_.owner, false, point_phi_);
     } else {
-      node_phi = compute_interpolation_weights(exec_, settings_.interpolation, node_to_points_, nodes_.position,
-                                               points_.position, points_.mass, points_.density, kernel_);
-      point_phi = compute_interpolation_weights(exec_, settings_.interpolation, point_to_nodes_, points_.position,
-                                                nodes_.position, nodes_.mass, nodes_.density, kernel_);
+      compute_interpolation_weights(exec_, settings_.interpolation, node_to_points_, nodes_.position, points_.position,
+                                    points_.mass, points_.density, kernel_, node_phi_);
+      compute_interpolation_weights(exec_, settings_.interpolation, point_to_nodes_, points_.position, nodes_.position,
+                                    nodes_.mass, nodes_.density, kernel_, point_phi_);
     }
-    node_pairs_ = make_transfer_pair_cache(exec_, node_to_points_, nodes_.position, points_.position, kernel_, node_phi,
-                                           node_cspm_);
-    point_pairs_ = make_transfer_pair_cache(exec_, point_to_nodes_, points_.position, nodes_.position, kernel_,
-                                            point_phi, point_cspm_);
+    update_transfer_pair_cache(exec_, node_to_points_, nodes_.position, points_.position, kernel_, node_phi_,
+                               node_cspm_, node_pairs_);
+    update_transfer_pair_cache(exec_, point_to_nodes_, points_.position, nodes_.position, kernel_, point_phi_,
+                               point_cspm_, point_pairs_);
   }
 
   /// The once-per-step move: nodes by Eq. (4.113) or XSPH, stress-points by their motion rule, then
@@ -285,6 +284,7 @@ class StressParticleSolver {
   NodeConstraints<Dim, memory_space> constraints_;
   NeighbourList<memory_space> node_to_points_, point_to_nodes_, node_to_nodes_;
   TensorField<Dim, memory_space> node_cspm_, point_cspm_;  // empty without CSPM
+  InterpolationWeights<memory_space> node_phi_, point_phi_;
   TransferPairCache<Dim, memory_space> node_pairs_, point_pairs_;
   Vector node_position_at_build_, point_position_at_build_, point_offset_, sp_velocity_old_;
   Vector displacement_scratch_;
