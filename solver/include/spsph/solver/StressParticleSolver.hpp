@@ -35,6 +35,7 @@
 #include <spsph/kernels/PositionUpdate.hpp>
 #include <spsph/kernels/StressParticleRates.hpp>
 #include <spsph/kernels/StressParticleStage.hpp>
+#include <spsph/kernels/StressPointMotion.hpp>
 #include <spsph/kernels/StressRate.hpp>
 #include <spsph/kernels/VelocityGradient.hpp>
 #include <spsph/solver/Rk4.hpp>
@@ -114,11 +115,7 @@ class StressParticleSolver {
           throw std::invalid_argument(
               "StressParticleSolver: follow-the-node motion needs owned (outside) stress-points");
       point_offset_ = Vector("stress_points.offset", m);
-      const auto xp = points_.position, xn = nodes_.position, offset = point_offset_, own = points_.owner;
-      Kokkos::parallel_for(
-          "spsph::stress_point_offsets", Kokkos::RangePolicy<ExecSpace>(exec_, 0, m), KOKKOS_LAMBDA(const int j) {
-            for (int d = 0; d < Dim; ++d) offset(j, d) = xp(j, d) - xn(own(j), d);
-          });
+      stress_point_offsets(exec_, points_.position, nodes_.position, points_.owner, point_offset_);
     }
     if (settings.point_motion == StressPointMotion::InterpolatedVelocity) {
       sp_velocity_old_ = Vector("stress_points.velocity_old", m);
@@ -244,22 +241,10 @@ class StressParticleSolver {
     }
     update_positions(exec_, node_to_nodes_, nodes_.position, nodes_.velocity, u_old_, nodes_.mass, nodes_.density,
                      kernel_, dt, settings_.xsph_epsilon, true, displacement_, displacement_scratch_);
-    if (settings_.point_motion == StressPointMotion::FollowNode) {
-      const auto xp = points_.position, xn = nodes_.position, offset = point_offset_;
-      const auto own = points_.owner;
-      Kokkos::parallel_for(
-          "spsph::follow_the_node", Kokkos::RangePolicy<ExecSpace>(exec_, 0, points_.size()),
-          KOKKOS_LAMBDA(const int j) {
-            for (int d = 0; d < Dim; ++d) xp(j, d) = xn(own(j), d) + offset(j, d);
-          });
-    } else {
-      const auto xp = points_.position, u0 = sp_velocity_old_, u1 = points_.velocity;
-      Kokkos::parallel_for(
-          "spsph::move_stress_points", Kokkos::RangePolicy<ExecSpace>(exec_, 0, points_.size()),
-          KOKKOS_LAMBDA(const int j) {
-            for (int d = 0; d < Dim; ++d) xp(j, d) += Real(0.5) * dt * (u0(j, d) + u1(j, d));
-          });
-    }
+    if (settings_.point_motion == StressPointMotion::FollowNode)
+      follow_owner_nodes(exec_, points_.position, nodes_.position, points_.owner, point_offset_);
+    else
+      advance_with_mean_velocity(exec_, points_.position, sp_velocity_old_, points_.velocity, dt);
     refresh_geometry(false);
   }
 
