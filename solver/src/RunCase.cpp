@@ -572,19 +572,31 @@ RunResult run_solver(const io::CaseConfig& config, const RunOptions& options, So
   return result;
 }
 
-template <int Dim, class Material, class Kernel>
-RunResult run_standard(const io::CaseConfig& config, const RunOptions& options, const Material& material,
-                       const Kernel& kernel) {
-  std::ostream* log = options.log;
-  const auto host_nodes = build_nodes<Dim>(config);
-  std::vector<std::size_t> group_sizes;
-  auto constraints = build_constraints<Dim>(config, host_nodes, group_sizes);
-  if (log)
-    for (std::size_t g = 0; g < group_sizes.size(); ++g)
-      *log << "boundary " << config.boundaries[g].name << ": " << group_sizes[g] << " nodes\n";
-  const auto nodes = copy_nodes_to<MS>(host_nodes);
+/// The nodes (host copy for probes and selectors, device copy for the solver) and the boundary
+/// constraints of a case; logs the size of each boundary group.
+template <int Dim>
+struct NodeSetUp {
+  NodeSet<Dim, Kokkos::HostSpace> host_nodes;
+  NodeSet<Dim, MS> nodes;
+  NodeConstraints<Dim, MS> constraints;
+};
 
-  StandardSphSettings<Dim> settings;
+template <int Dim>
+NodeSetUp<Dim> set_up_nodes(const io::CaseConfig& config, const RunOptions& options) {
+  NodeSetUp<Dim> s;
+  s.host_nodes = build_nodes<Dim>(config);
+  std::vector<std::size_t> group_sizes;
+  s.constraints = build_constraints<Dim>(config, s.host_nodes, group_sizes);
+  if (options.log)
+    for (std::size_t g = 0; g < group_sizes.size(); ++g)
+      *options.log << "boundary " << config.boundaries[g].name << ": " << group_sizes[g] << " nodes\n";
+  s.nodes = copy_nodes_to<MS>(s.host_nodes);
+  return s;
+}
+
+/// The settings both solvers share: dt, h, AV, damping, gravity and its ramp.
+template <int Dim, class Settings>
+void set_common_settings(const io::CaseConfig& config, Settings& settings) {
   settings.dt = case_time_step(config);
   settings.smoothing_length = smoothing_length(config);
   settings.av_alpha = config.method.av_alpha;
@@ -592,12 +604,21 @@ RunResult run_standard(const io::CaseConfig& config, const RunOptions& options, 
   settings.damping = config.method.damping;
   for (int d = 0; d < Dim; ++d) settings.gravity[d] = config.gravity.acceleration[d];
   settings.gravity_ramp_time = config.gravity.ramp_time;
+}
+
+template <int Dim, class Material, class Kernel>
+RunResult run_standard(const io::CaseConfig& config, const RunOptions& options, const Material& material,
+                       const Kernel& kernel) {
+  const auto set_up = set_up_nodes<Dim>(config, options);
+  const auto& host_nodes = set_up.host_nodes;
+  StandardSphSettings<Dim> settings;
+  set_common_settings<Dim>(config, settings);
   settings.cspm = config.method.cspm;
   settings.continuity_density = config.method.density == io::DensityMode::Continuity;
   settings.update_positions = config.method.update_positions;
   settings.xsph_epsilon = config.method.xsph_epsilon;
 
-  StandardSphSolver<Dim, Material, Kernel, Exec> solver(nodes, material, kernel, settings, constraints);
+  StandardSphSolver<Dim, Material, Kernel, Exec> solver(set_up.nodes, material, kernel, settings, set_up.constraints);
 
   return run_solver<Dim>(config, options, solver, settings.dt, host_nodes);
 }
@@ -650,24 +671,10 @@ StressPointSet<Dim, MS> build_stress_points(const io::CaseConfig& config, const 
 template <int Dim, class Material, class Kernel>
 RunResult run_stress_particle(const io::CaseConfig& config, const RunOptions& options, const Material& material,
                               const Kernel& kernel) {
-  std::ostream* log = options.log;
-  const auto host_nodes = build_nodes<Dim>(config);
-  std::vector<std::size_t> group_sizes;
-  auto constraints = build_constraints<Dim>(config, host_nodes, group_sizes);
-  if (log)
-    for (std::size_t g = 0; g < group_sizes.size(); ++g)
-      *log << "boundary " << config.boundaries[g].name << ": " << group_sizes[g] << " nodes\n";
-  const auto nodes = copy_nodes_to<MS>(host_nodes);
-  const auto points = build_stress_points<Dim>(config, nodes);
-
+  const auto set_up = set_up_nodes<Dim>(config, options);
+  const auto points = build_stress_points<Dim>(config, set_up.nodes);
   StressParticleSettings<Dim> settings;
-  settings.dt = case_time_step(config);
-  settings.smoothing_length = smoothing_length(config);
-  settings.av_alpha = config.method.av_alpha;
-  settings.av_beta = config.method.av_beta;
-  settings.damping = config.method.damping;
-  for (int d = 0; d < Dim; ++d) settings.gravity[d] = config.gravity.acceleration[d];
-  settings.gravity_ramp_time = config.gravity.ramp_time;
+  set_common_settings<Dim>(config, settings);
   settings.update_positions = config.method.update_positions;
   settings.xsph_epsilon = config.method.xsph_epsilon;
   switch (config.stress_points.motion) {
@@ -700,8 +707,9 @@ RunResult run_stress_particle(const io::CaseConfig& config, const RunOptions& op
       settings.interpolation = InterpolationMethod::Shepard;
       break;
   }
-  StressParticleSolver<Dim, Material, Kernel, Exec> solver(nodes, points, material, kernel, settings, constraints);
-  return run_solver<Dim>(config, options, solver, settings.dt, host_nodes);
+  StressParticleSolver<Dim, Material, Kernel, Exec> solver(set_up.nodes, points, material, kernel, settings,
+                                                           set_up.constraints);
+  return run_solver<Dim>(config, options, solver, settings.dt, set_up.host_nodes);
 }
 
 template <int Dim, class Material>

@@ -12,6 +12,28 @@
 
 namespace spsph {
 
+/// Artificial viscosity (Eqs. (4.71)-(4.73)) between node i and its node neighbours, which carry
+/// the velocity; `viscosity_only` has the AV constants (its stress terms see zero stresses).
+template <int Dim, class List, class Positions, class Velocities, class Scalars, class Kernel>
+KOKKOS_INLINE_FUNCTION void accumulate_node_viscosity(const MomentumParameters<Dim>& viscosity_only,
+                                                      const List& to_nodes, const Positions& node_position,
+                                                      const Velocities& node_velocity, const Scalars& node_mass,
+                                                      const Scalars& node_density, const Kernel& kernel, int i,
+                                                      Real (&acc)[Dim]) {
+  const Real zero[Dim][Dim] = {};
+  const Real rho_i = node_density(i);
+  for (int k = to_nodes.begin(i); k < to_nodes.end(i); ++k) {
+    const int j = to_nodes.neighbour(k);
+    if (j == i) continue;
+    const auto pair = pair_geometry<Dim>(node_position, i, node_position, j);
+    const auto dw = kernel.gradient(pair.xij, pair.r);
+    Vec<Dim> uij;
+    for (int d = 0; d < Dim; ++d) uij[d] = node_velocity(i, d) - node_velocity(j, d);
+    accumulate_momentum_pair<Dim>(viscosity_only, zero, zero, rho_i, node_density(j), node_mass(j), uij, pair.xij,
+                                  pair.r * pair.r, dw, dw, acc);
+  }
+}
+
 /// `node_stress` holds the stress interpolated onto the nodes; `to_stress_points` lists each node's
 /// stress-point neighbours, `to_nodes` its node neighbours (only read when AV is on). With
 /// params.cspm the stress term takes the corrected difference form over the stress-points, with
@@ -35,7 +57,7 @@ void compute_stress_particle_node_rates(
   Kokkos::parallel_for(
       "spsph::stress_particle_node_rates", Kokkos::RangePolicy<ExecSpace>(exec, 0, node_position.extent(0)),
       KOKKOS_LAMBDA(const int i) {
-        Real si[Dim][Dim], sj[Dim][Dim], zero[Dim][Dim] = {};
+        Real si[Dim][Dim], sj[Dim][Dim];
         load_stress_matrix<Dim>(node_stress, i, si);
         const Real rho_i = node_density(i);
         Real acc[Dim] = {};
@@ -49,16 +71,8 @@ void compute_stress_particle_node_rates(
                                         pair.r * pair.r, dw, corrected_gradient<Dim>(dw, cspm_correction, i), acc);
         }
         if (use_av)
-          for (int k = to_nodes.begin(i); k < to_nodes.end(i); ++k) {
-            const int j = to_nodes.neighbour(k);
-            if (j == i) continue;
-            const auto pair = pair_geometry<Dim>(node_position, i, node_position, j);
-            const auto dw = kernel.gradient(pair.xij, pair.r);
-            Vec<Dim> uij;
-            for (int d = 0; d < Dim; ++d) uij[d] = node_velocity(i, d) - node_velocity(j, d);
-            accumulate_momentum_pair<Dim>(viscosity_only, zero, zero, rho_i, node_density(j), node_mass(j), uij,
-                                          pair.xij, pair.r * pair.r, dw, dw, acc);
-          }
+          accumulate_node_viscosity<Dim>(viscosity_only, to_nodes, node_position, node_velocity, node_mass,
+                                         node_density, kernel, i, acc);
         finish_acceleration<Dim>(params, node_velocity, i, acc);
         for (int a = 0; a < Dim; ++a) acceleration(i, a) = acc[a];
       });

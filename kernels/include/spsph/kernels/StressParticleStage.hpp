@@ -23,6 +23,7 @@
 #include <spsph/kernels/MomentumRate.hpp>
 #include <spsph/kernels/NeighbourList.hpp>
 #include <spsph/kernels/NodeConstraints.hpp>
+#include <spsph/kernels/StressParticleRates.hpp>
 #include <spsph/kernels/StressRate.hpp>
 #include <spsph/kernels/VelocityGradient.hpp>
 
@@ -120,7 +121,7 @@ void stress_particle_node_stage(const ExecSpace& exec, const NeighbourList<Memor
             if (mask & (1u << c)) sigma[c] = 0;
         }
         for (int c = 0; c < ncomp; ++c) node_stress(i, c) = sigma[c];
-        Real si[Dim][Dim], sj[Dim][Dim], zero[Dim][Dim] = {};
+        Real si[Dim][Dim], sj[Dim][Dim];
         load_stress_matrix<Dim>(node_stress, i, si);
         const Real rho_i = node_density(i);
         Real acc[Dim] = {};
@@ -134,16 +135,8 @@ void stress_particle_node_stage(const ExecSpace& exec, const NeighbourList<Memor
                                         acc);
         }
         if (use_av)
-          for (int k = node_to_nodes.begin(i); k < node_to_nodes.end(i); ++k) {
-            const int j = node_to_nodes.neighbour(k);
-            if (j == i) continue;
-            const auto pair = pair_geometry<Dim>(node_position, i, node_position, j);
-            const auto dw = kernel.gradient(pair.xij, pair.r);
-            Vec<Dim> uij;
-            for (int d = 0; d < Dim; ++d) uij[d] = node_velocity(i, d) - node_velocity(j, d);
-            accumulate_momentum_pair<Dim>(viscosity_only, zero, zero, rho_i, node_density(j), node_mass(j), uij,
-                                          pair.xij, pair.r * pair.r, dw, dw, acc);
-          }
+          accumulate_node_viscosity<Dim>(viscosity_only, node_to_nodes, node_position, node_velocity, node_mass,
+                                         node_density, kernel, i, acc);
         finish_acceleration<Dim>(params, node_velocity, i, acc);
         for (int a = 0; a < Dim; ++a) acceleration(i, a) = acc[a];
       });
