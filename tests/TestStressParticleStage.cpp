@@ -310,10 +310,12 @@ class StressParticleStageTest : public ::testing::Test {
     Kokkos::deep_copy(sp_velocity, 7.0);
     Kokkos::deep_copy(stress_rate, 7.0);
     Kokkos::deep_copy(plastic_rate, 7.0);
-    spsph::stress_particle_node_stage(exec, s.node_to_points, node_pairs, s.node_to_nodes, nodes.position,
+    spsph::PairKernelCache<2, MS> node_node_pairs;
+    spsph::update_pair_kernel_cache(exec, s.node_to_nodes, nodes.position, nodes.position, kernel, node_node_pairs);
+    spsph::stress_particle_node_stage(exec, s.node_to_points, node_pairs, s.node_to_nodes, node_node_pairs,
                                       nodes.velocity, nodes.mass, nodes.density, points.mass, points.density,
-                                      points.stress, constraints_for(s, c), kernel, parameters(c, material),
-                                      node_stress, acceleration);
+                                      points.stress, constraints_for(s, c), parameters(c, material), node_stress,
+                                      acceleration);
     spsph::stress_particle_point_stage(exec, s.point_to_nodes, point_pairs, nodes.velocity, nodes.mass, nodes.density,
                                        points.stress, points.plastic_strain, material, stage_time, sp_velocity,
                                        stress_rate, plastic_rate);

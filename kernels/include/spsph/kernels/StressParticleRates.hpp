@@ -9,28 +9,33 @@
 // MomentumRate.hpp.
 
 #include <spsph/kernels/MomentumRate.hpp>
+#include <spsph/kernels/PairKernelCache.hpp>
 
 namespace spsph {
 
 /// Artificial viscosity (Eqs. (4.71)-(4.73)) between node i and its node neighbours, which carry
-/// the velocity; `viscosity_only` has the AV constants (its stress terms see zero stresses).
-template <int Dim, class List, class Positions, class Velocities, class Scalars, class Kernel>
+/// the velocity, over the pair kernel data of the node -> node list; `viscosity_only` has the AV
+/// constants (its stress terms see zero stresses).
+template <int Dim, class List, class Pairs, class Velocities, class Scalars>
 KOKKOS_INLINE_FUNCTION void accumulate_node_viscosity(const MomentumParameters<Dim>& viscosity_only,
-                                                      const List& to_nodes, const Positions& node_position,
+                                                      const List& to_nodes, const Pairs& pairs,
                                                       const Velocities& node_velocity, const Scalars& node_mass,
-                                                      const Scalars& node_density, const Kernel& kernel, int i,
-                                                      Real (&acc)[Dim]) {
+                                                      const Scalars& node_density, int i, Real (&acc)[Dim]) {
   const Real zero[Dim][Dim] = {};
   const Real rho_i = node_density(i);
   for (int k = to_nodes.begin(i); k < to_nodes.end(i); ++k) {
     const int j = to_nodes.neighbour(k);
     if (j == i) continue;
-    const auto pair = pair_geometry<Dim>(node_position, i, node_position, j);
-    const auto dw = kernel.gradient(pair.xij, pair.r);
-    Vec<Dim> uij;
-    for (int d = 0; d < Dim; ++d) uij[d] = node_velocity(i, d) - node_velocity(j, d);
-    accumulate_momentum_pair<Dim>(viscosity_only, zero, zero, rho_i, node_density(j), node_mass(j), uij, pair.xij,
-                                  pair.r * pair.r, dw, dw, acc);
+    Vec<Dim> uij, xij, dw;
+    Real r2 = 0;
+    for (int d = 0; d < Dim; ++d) {
+      uij[d] = node_velocity(i, d) - node_velocity(j, d);
+      xij[d] = pairs.xij(k, d);
+      dw[d] = pairs.grad_w(k, d);
+      r2 += xij[d] * xij[d];
+    }
+    accumulate_momentum_pair<Dim>(viscosity_only, zero, zero, rho_i, node_density(j), node_mass(j), uij, xij, r2, dw,
+                                  dw, acc);
   }
 }
 
@@ -54,6 +59,8 @@ void compute_stress_particle_node_rates(
   MomentumParameters<Dim> viscosity_only = params;  // AV alone over node-node pairs (zero stresses)
   viscosity_only.cspm = false;
   const bool use_av = params.av_alpha > 0 || params.av_beta > 0;
+  PairKernelCache<Dim, MemorySpace> node_pairs;
+  if (use_av) update_pair_kernel_cache(exec, to_nodes, node_position, node_position, kernel, node_pairs);
   Kokkos::parallel_for(
       "spsph::stress_particle_node_rates", Kokkos::RangePolicy<ExecSpace>(exec, 0, node_position.extent(0)),
       KOKKOS_LAMBDA(const int i) {
@@ -71,8 +78,8 @@ void compute_stress_particle_node_rates(
                                         pair.r * pair.r, dw, corrected_gradient<Dim>(dw, cspm_correction, i), acc);
         }
         if (use_av)
-          accumulate_node_viscosity<Dim>(viscosity_only, to_nodes, node_position, node_velocity, node_mass,
-                                         node_density, kernel, i, acc);
+          accumulate_node_viscosity<Dim>(viscosity_only, to_nodes, node_pairs, node_velocity, node_mass, node_density,
+                                         i, acc);
         finish_acceleration<Dim>(params, node_velocity, i, acc);
         for (int a = 0; a < Dim; ++a) acceleration(i, a) = acc[a];
       });

@@ -23,6 +23,7 @@
 #include <spsph/kernels/MomentumRate.hpp>
 #include <spsph/kernels/NeighbourList.hpp>
 #include <spsph/kernels/NodeConstraints.hpp>
+#include <spsph/kernels/PairKernelCache.hpp>
 #include <spsph/kernels/StressParticleRates.hpp>
 #include <spsph/kernels/StressRate.hpp>
 #include <spsph/kernels/VelocityGradient.hpp>
@@ -84,36 +85,45 @@ TransferPairCache<Dim, MemorySpace> make_transfer_pair_cache(
 }
 
 /// Node loop of a stage: writes the transferred node stress (with the zero-stress constraints
-/// applied) and the node acceleration. `node_to_nodes` is only read when AV is on.
-template <class ExecSpace, int Dim, class MemorySpace, class Kernel, class StressView>
-void stress_particle_node_stage(const ExecSpace& exec, const NeighbourList<MemorySpace>& to_points,
-                                const TransferPairCache<Dim, MemorySpace>& pairs,
-                                const NeighbourList<MemorySpace>& node_to_nodes,
-                                const VectorField<Dim, MemorySpace>& node_position,
-                                const nondeduced_t<VectorField<Dim, MemorySpace>>& node_velocity,
-                                const nondeduced_t<ScalarField<MemorySpace>>& node_mass,
-                                const nondeduced_t<ScalarField<MemorySpace>>& node_density,
-                                const nondeduced_t<ScalarField<MemorySpace>>& sp_mass,
-                                const nondeduced_t<ScalarField<MemorySpace>>& sp_density, const StressView& sp_stress,
-                                const NodeConstraints<Dim, MemorySpace>& constraints, const Kernel& kernel,
-                                const MomentumParameters<Dim>& params, const StressView& node_stress,
-                                const nondeduced_t<VectorField<Dim, MemorySpace>>& acceleration) {
-  MomentumParameters<Dim> stress_only = params;  // the stress term alone over node-stress-point pairs
-  stress_only.av_alpha = stress_only.av_beta = 0;
+/// applied) and the node acceleration, in one pass over the stress-point pairs: the node's own
+/// stress enters the momentum sum only through sum_j m_j grad W_ij (symmetric form) or
+/// sum_j V_j grad~W_ij (CSPM form), so it can be applied after the pass. `node_pairs` (the node ->
+/// node list's kernel data) is only read when AV is on.
+template <class ExecSpace, int Dim, class MemorySpace, class StressView>
+void stress_particle_node_stage(
+    const ExecSpace& exec, const NeighbourList<MemorySpace>& to_points,
+    const TransferPairCache<Dim, MemorySpace>& pairs, const NeighbourList<MemorySpace>& node_to_nodes,
+    const PairKernelCache<Dim, MemorySpace>& node_pairs, const VectorField<Dim, MemorySpace>& node_velocity,
+    const nondeduced_t<ScalarField<MemorySpace>>& node_mass, const nondeduced_t<ScalarField<MemorySpace>>& node_density,
+    const nondeduced_t<ScalarField<MemorySpace>>& sp_mass, const nondeduced_t<ScalarField<MemorySpace>>& sp_density,
+    const StressView& sp_stress, const NodeConstraints<Dim, MemorySpace>& constraints,
+    const MomentumParameters<Dim>& params, const StressView& node_stress,
+    const nondeduced_t<VectorField<Dim, MemorySpace>>& acceleration) {
   MomentumParameters<Dim> viscosity_only = params;  // AV alone over node-node pairs (zero stresses)
   viscosity_only.cspm = false;
   const bool use_av = params.av_alpha > 0 || params.av_beta > 0;
-  const bool constrained = constraints.any;
-  const int ncomp = StressLayout<Dim>::count;
+  const bool constrained = constraints.any, cspm = params.cspm;
+  constexpr int ncomp = StressLayout<Dim>::count;
   const auto phi = pairs.phi;
-  const auto grad_w = pairs.grad_w, grad_w_cspm = pairs.grad_w_cspm;
+  const auto grad_w = cspm ? pairs.grad_w_cspm : pairs.grad_w;
   Kokkos::parallel_for(
-      "spsph::stress_particle_node_stage", Kokkos::RangePolicy<ExecSpace>(exec, 0, node_position.extent(0)),
+      "spsph::stress_particle_node_stage", Kokkos::RangePolicy<ExecSpace>(exec, 0, node_velocity.extent(0)),
       KOKKOS_LAMBDA(const int i) {
-        Real sigma[StressLayout<Dim>::count] = {};
+        // One pass: sigma_i = sum phi sigma_j; S = sum c_j grad W (c_j = m_j, or V_j with CSPM);
+        // F = sum f_j sigma_j . grad W (f_j = m_j / rho_j^2, or V_j with CSPM).
+        Real sigma[ncomp] = {};
+        Real sum_grad[Dim] = {}, acc[Dim] = {};
+        Real sj[Dim][Dim];
         for (int k = to_points.begin(i); k < to_points.end(i); ++k) {
           const int j = to_points.neighbour(k);
           for (int c = 0; c < ncomp; ++c) sigma[c] += phi(k) * sp_stress(j, c);
+          const Real rho_j = sp_density(j);
+          const Real c_j = cspm ? sp_mass(j) / rho_j : sp_mass(j);
+          const Real f_j = cspm ? sp_mass(j) / rho_j : sp_mass(j) / (rho_j * rho_j);
+          load_stress_matrix<Dim>(sp_stress, j, sj);
+          for (int b = 0; b < Dim; ++b) sum_grad[b] += c_j * grad_w(k, b);
+          for (int a = 0; a < Dim; ++a)
+            for (int b = 0; b < Dim; ++b) acc[a] += f_j * sj[a][b] * grad_w(k, b);
         }
         if (constrained) {
           const std::uint32_t mask = constraints.zero_stress_mask(i);
@@ -121,30 +131,28 @@ void stress_particle_node_stage(const ExecSpace& exec, const NeighbourList<Memor
             if (mask & (1u << c)) sigma[c] = 0;
         }
         for (int c = 0; c < ncomp; ++c) node_stress(i, c) = sigma[c];
-        Real si[Dim][Dim], sj[Dim][Dim];
+        Real si[Dim][Dim];
         load_stress_matrix<Dim>(node_stress, i, si);
         const Real rho_i = node_density(i);
-        Real acc[Dim] = {};
-        const Vec<Dim> none{};
-        for (int k = to_points.begin(i); k < to_points.end(i); ++k) {
-          const int j = to_points.neighbour(k);
-          Vec<Dim> dw, dwc;
-          for (int d = 0; d < Dim; ++d) dw[d] = grad_w(k, d), dwc[d] = grad_w_cspm(k, d);
-          load_stress_matrix<Dim>(sp_stress, j, sj);
-          accumulate_momentum_pair<Dim>(stress_only, si, sj, rho_i, sp_density(j), sp_mass(j), none, none, 0, dw, dwc,
-                                        acc);
+        // Symmetric (4.152): sum m_j (si / rho_i^2 + sj / rho_j^2) . dW; CSPM: (1/rho_i) sum V_j (sj - si) . dW~.
+        const Real self = cspm ? Real(-1) : 1 / (rho_i * rho_i), scale = cspm ? 1 / rho_i : Real(1);
+        for (int a = 0; a < Dim; ++a) {
+          Real own = 0;
+          for (int b = 0; b < Dim; ++b) own += si[a][b] * sum_grad[b];
+          acc[a] = scale * acc[a] + (cspm ? scale * self : self) * own;
         }
         if (use_av)
-          accumulate_node_viscosity<Dim>(viscosity_only, node_to_nodes, node_position, node_velocity, node_mass,
-                                         node_density, kernel, i, acc);
+          accumulate_node_viscosity<Dim>(viscosity_only, node_to_nodes, node_pairs, node_velocity, node_mass,
+                                         node_density, i, acc);
         finish_acceleration<Dim>(params, node_velocity, i, acc);
         for (int a = 0; a < Dim; ++a) acceleration(i, a) = acc[a];
       });
 }
 
 /// Stress-point loop of a stage: writes the transferred stress-point velocity and the stress and
-/// plastic-strain rates. The velocity gradient uses pairs.grad_w_cspm (the corrected gradient when
-/// the cache was built with a CSPM correction).
+/// plastic-strain rates, in one pass over the node pairs: sum V_i (u_i - u_j) dW =
+/// sum V_i u_i dW - u_j sum V_i dW. The velocity gradient uses pairs.grad_w_cspm (the corrected
+/// gradient when the cache was built with a CSPM correction).
 template <class ExecSpace, int Dim, class MemorySpace, class Material, class StressView>
 void stress_particle_point_stage(
     const ExecSpace& exec, const NeighbourList<MemorySpace>& to_nodes, const TransferPairCache<Dim, MemorySpace>& pairs,
@@ -158,18 +166,24 @@ void stress_particle_point_stage(
   Kokkos::parallel_for(
       "spsph::stress_particle_point_stage", Kokkos::RangePolicy<ExecSpace>(exec, 0, to_nodes.num_targets()),
       KOKKOS_LAMBDA(const int j) {
-        Real u[Dim] = {};
+        Real u[Dim] = {}, sum_grad[Dim] = {}, grad[Dim][Dim] = {};
         for (int k = to_nodes.begin(j); k < to_nodes.end(j); ++k) {
           const int i = to_nodes.neighbour(k);
-          for (int d = 0; d < Dim; ++d) u[d] += phi(k) * node_velocity(i, d);
+          const Real volume = node_mass(i) / node_density(i);
+          Real dw[Dim];
+          for (int b = 0; b < Dim; ++b) {
+            dw[b] = volume * grad_w(k, b);
+            sum_grad[b] += dw[b];
+          }
+          for (int a = 0; a < Dim; ++a) {
+            const Real ui = node_velocity(i, a);
+            u[a] += phi(k) * ui;
+            for (int b = 0; b < Dim; ++b) grad[a][b] += ui * dw[b];
+          }
         }
-        for (int d = 0; d < Dim; ++d) sp_velocity(j, d) = u[d];
-        Real grad[Dim][Dim] = {};
-        for (int k = to_nodes.begin(j); k < to_nodes.end(j); ++k) {
-          const int i = to_nodes.neighbour(k);
-          Vec<Dim> uij, dw;
-          for (int d = 0; d < Dim; ++d) uij[d] = node_velocity(i, d) - u[d], dw[d] = grad_w(k, d);
-          accumulate_velocity_gradient_pair<Dim>(node_mass(i) / node_density(i), uij, dw, grad);
+        for (int a = 0; a < Dim; ++a) {
+          sp_velocity(j, a) = u[a];
+          for (int b = 0; b < Dim; ++b) grad[a][b] -= u[a] * sum_grad[b];
         }
         Real eps_p_rate = 0;
         const SymTensor rate =

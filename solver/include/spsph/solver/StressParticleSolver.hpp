@@ -32,6 +32,7 @@
 #include <spsph/kernels/NeighbourList.hpp>
 #include <spsph/kernels/NodeConstraints.hpp>
 #include <spsph/kernels/NodeStressPointInterpolation.hpp>
+#include <spsph/kernels/PairKernelCache.hpp>
 #include <spsph/kernels/PositionUpdate.hpp>
 #include <spsph/kernels/StressParticleRates.hpp>
 #include <spsph/kernels/StressParticleStage.hpp>
@@ -230,6 +231,8 @@ class StressParticleSolver {
                                node_cspm_, node_pairs_);
     update_transfer_pair_cache(exec_, point_to_nodes_, points_.position, nodes_.position, kernel_, point_phi_,
                                point_cspm_, point_pairs_);
+    if (settings_.av_alpha > 0 || settings_.av_beta > 0)  // AV acts between nodes
+      update_pair_kernel_cache(exec_, node_to_nodes_, nodes_.position, nodes_.position, kernel_, node_node_pairs_);
   }
 
   /// The once-per-step move: nodes by Eq. (4.113) or XSPH, stress-points by their motion rule, then
@@ -253,9 +256,9 @@ class StressParticleSolver {
   void evaluate_rates(Real t) {
     MomentumParameters<Dim> params = stage_momentum_parameters<Dim>(settings_, sound_speed_, t);
     params.cspm = settings_.cspm_divergence;
-    stress_particle_node_stage(exec_, node_to_points_, node_pairs_, node_to_nodes_, nodes_.position, u_stage_,
+    stress_particle_node_stage(exec_, node_to_points_, node_pairs_, node_to_nodes_, node_node_pairs_, u_stage_,
                                nodes_.mass, nodes_.density, points_.mass, points_.density, s_stage_, constraints_,
-                               kernel_, params, node_stress_, u_rate_);
+                               params, node_stress_, u_rate_);
     stress_particle_point_stage(exec_, point_to_nodes_, point_pairs_, u_stage_, nodes_.mass, nodes_.density, s_stage_,
                                 e_stage_, material_, t, points_.velocity, s_rate_, e_rate_);
   }
@@ -271,6 +274,7 @@ class StressParticleSolver {
   TensorField<Dim, memory_space> node_cspm_, point_cspm_;  // empty without CSPM
   InterpolationWeights<memory_space> node_phi_, point_phi_;
   TransferPairCache<Dim, memory_space> node_pairs_, point_pairs_;
+  PairKernelCache<Dim, memory_space> node_node_pairs_;  // node -> node kernel data, for AV
   Vector node_position_at_build_, point_position_at_build_, point_offset_, sp_velocity_old_;
   Vector displacement_scratch_;
   long list_builds_ = 0;
