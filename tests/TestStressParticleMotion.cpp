@@ -129,4 +129,41 @@ TEST(StressParticleMotion, ElasticSlopeWithMovingParticlesMatchesTheFixedRun) {
   EXPECT_NEAR(moving.probes["disp_x0_y10"].back(), fixed.probes["disp_x0_y10"].back(), 0.01 * 0.0103);
 }
 
+// Inside approach, L1990: a node that interacts with no stress-point is held at zero velocity
+// (and, with the option off, keeps drifting: nothing else acts on it without gravity).
+double isolated_node_speed_after_a_step(bool zero_isolated) {
+  auto main_block = block();
+  spsph::LatticeBlock<2> lone;
+  lone.count = {1, 1};
+  lone.spacing = dx;
+  lone.density = 2000;
+  lone.origin = {5.0, 5.0};  // far outside the block's support
+  spsph::NodeSet<2, Kokkos::HostSpace> host(main_block.size() + 1);
+  spsph::fill_lattice_block(host, 0, main_block);
+  spsph::fill_lattice_block(host, main_block.size(), lone);
+  host.velocity(main_block.size(), 0) = 1.0;
+  auto nodes = spsph::copy_nodes_to<MS>(host);
+  auto points = spsph::make_inside_stress_points<2, MS>(main_block, spsph::InsideConfiguration::SP2);
+  spsph::StressParticleSettings<2> settings;
+  settings.dt = 1e-4;
+  settings.smoothing_length = 1.2 * dx;
+  settings.update_positions = true;
+  settings.point_motion = spsph::StressPointMotion::InterpolatedVelocity;
+  settings.zero_isolated_node_velocity = zero_isolated;
+  spsph::LinearElastic soil;
+  soil.young_modulus = 1e6;
+  soil.poisson_ratio = 0.3;
+  spsph::StressParticleSolver<2, spsph::LinearElastic, spsph::CubicSplineKernel<2>, Exec> solver(
+      nodes, points, soil, spsph::CubicSplineKernel<2>(settings.smoothing_length), settings,
+      spsph::NodeConstraints<2, MS>());
+  EXPECT_EQ(solver.isolated_nodes(), zero_isolated ? 1 : 0);
+  solver.step();
+  return std::abs(spsph::test::to_host(solver.nodes().velocity)(main_block.size(), 0));
+}
+
+TEST(StressParticleMotion, NodesWithoutStressPointsAreHeldAtZeroVelocity) {
+  EXPECT_EQ(isolated_node_speed_after_a_step(true), 0.0);
+  EXPECT_DOUBLE_EQ(isolated_node_speed_after_a_step(false), 1.0);
+}
+
 }  // namespace

@@ -29,6 +29,7 @@
 #include <spsph/core/StressPointSet.hpp>
 #include <spsph/kernels/CspmCorrection.hpp>
 #include <spsph/kernels/InterpolationWeights.hpp>
+#include <spsph/kernels/IsolatedNodes.hpp>
 #include <spsph/kernels/NeighbourList.hpp>
 #include <spsph/kernels/NodeConstraints.hpp>
 #include <spsph/kernels/NodeStressPointInterpolation.hpp>
@@ -74,6 +75,8 @@ struct StressParticleSettings {
   Real xsph_epsilon = 0;
   StressPointMotion point_motion = StressPointMotion::Fixed;  // must not be Fixed when nodes move
   Real neighbour_skin = 0.1;  // Verlet skin, fraction of the support radius (moving positions only)
+  /// Nodes with no stress-point neighbour get zero velocity (the inside approach's remedy, L1990).
+  bool zero_isolated_node_velocity = true;
 };
 
 template <int Dim, class Material, class Kernel, class ExecSpace = DefaultExecSpace>
@@ -151,6 +154,7 @@ class StressParticleSolver {
       const auto& sigma = last ? points_.stress : s_stage_;
       const auto& eps = last ? points_.plastic_strain : e_stage_;
       apply_node_constraints(exec_, constraints_, u, node_stress_);
+      if (isolated_nodes_ > 0) zero_isolated_node_velocities(exec_, isolated_, u);
       return_stresses_to_yield_surface<ExecSpace, Dim, memory_space>(exec_, sigma, eps, material_, t_next);
     }
     if (settings_.update_positions)
@@ -186,6 +190,9 @@ class StressParticleSolver {
   const NeighbourList<memory_space>& stress_point_to_nodes() const { return point_to_nodes_; }
   /// How often the neighbour lists were rebuilt (once at construction, then when a skin ran out).
   long neighbour_list_builds() const { return list_builds_; }
+  /// Nodes with no stress-point neighbour at the last geometry refresh (held at zero velocity when
+  /// settings.zero_isolated_node_velocity).
+  int isolated_nodes() const { return isolated_nodes_; }
 
  private:
   /// Neighbour lists (rebuilt when `force` or when a particle moved more than half the skin since
@@ -231,6 +238,10 @@ class StressParticleSolver {
                                node_cspm_, node_pairs_);
     update_transfer_pair_cache(exec_, point_to_nodes_, points_.position, nodes_.position, kernel_, point_phi_,
                                point_cspm_, point_pairs_);
+    if (settings_.zero_isolated_node_velocity) {
+      if (isolated_.extent(0) != n) isolated_ = FlagField<memory_space>("nodes.isolated", n);
+      isolated_nodes_ = flag_nodes_without_stress_points(exec_, node_to_points_, node_phi_, isolated_);
+    }
     if (settings_.av_alpha > 0 || settings_.av_beta > 0)  // AV acts between nodes
       update_pair_kernel_cache(exec_, node_to_nodes_, nodes_.position, nodes_.position, kernel_, node_node_pairs_);
   }
@@ -278,6 +289,8 @@ class StressParticleSolver {
   Vector node_position_at_build_, point_position_at_build_, point_offset_, sp_velocity_old_;
   Vector displacement_scratch_;
   long list_builds_ = 0;
+  FlagField<memory_space> isolated_;  // nodes without stress-point neighbours
+  int isolated_nodes_ = 0;
   Stress node_stress_;
   ComponentField<1, memory_space> node_plastic_strain_;
   Vector displacement_, u_old_;
