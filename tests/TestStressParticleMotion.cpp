@@ -10,6 +10,7 @@
 #include <spsph/core/SmoothingKernel.hpp>
 #include <spsph/core/StressPointLayout.hpp>
 #include <spsph/core/materials/LinearElastic.hpp>
+#include <spsph/kernels/StressPointMotion.hpp>
 #include <spsph/solver/StressParticleSolver.hpp>
 
 #include <cmath>
@@ -164,6 +165,97 @@ double isolated_node_speed_after_a_step(bool zero_isolated) {
 TEST(StressParticleMotion, NodesWithoutStressPointsAreHeldAtZeroVelocity) {
   EXPECT_EQ(isolated_node_speed_after_a_step(true), 0.0);
   EXPECT_DOUBLE_EQ(isolated_node_speed_after_a_step(false), 1.0);
+}
+
+// Velocity-vector approach (Section 6.4.2, Eqs. (6.2)-(6.5)), r = dx/3: a block moving at 30
+// degrees puts each node's pair at +-(r cos 30, r sin 30) = +-(0.289, 0.167) dx; the y component is
+// below dx/5, so the staggering fix grows it by dx/3 to 0.5 dx. With a filter that has not yet run
+// (n_t > steps taken) every node is frozen at its initial IIB offsets +-(dx/3, dx/3).
+std::vector<double> velocity_vector_offsets(int filter_steps) {
+  auto nodes = spsph::make_lattice_nodes<2, MS>(block());
+  const double angle = M_PI / 6, speed = 0.5;
+  auto v = Kokkos::create_mirror_view(nodes.velocity);
+  for (std::size_t i = 0; i < nodes.size(); ++i) v(i, 0) = speed * std::cos(angle), v(i, 1) = speed * std::sin(angle);
+  Kokkos::deep_copy(nodes.velocity, v);
+  auto points = spsph::make_outside_stress_points<2, MS>(nodes, dx, spsph::OutsideConfiguration::IIB);
+  spsph::StressParticleSettings<2> settings;
+  settings.smoothing_length = 1.2 * dx;
+  settings.dt = 0.04;  // 0.2 dx per step, more than the filter's 0.125 dx
+  settings.update_positions = true;
+  settings.point_motion = spsph::StressPointMotion::VelocityVector;
+  settings.velocity_vector_radius = dx / 3;
+  settings.lattice_spacing = dx;
+  settings.motion_filter_distance = 0.125 * dx;
+  settings.motion_filter_steps = filter_steps;
+  spsph::LinearElastic soil;
+  soil.young_modulus = 1e6;
+  soil.poisson_ratio = 0.3;
+  spsph::StressParticleSolver<2, spsph::LinearElastic, spsph::CubicSplineKernel<2>, Exec> solver(
+      nodes, points, soil, spsph::CubicSplineKernel<2>(settings.smoothing_length), settings,
+      spsph::NodeConstraints<2, MS>());
+  for (int s = 0; s < 3; ++s) solver.step();
+  const auto x = spsph::test::to_host(solver.nodes().position);
+  const auto p = spsph::test::to_host(solver.stress_points().position);
+  const auto sigma = spsph::test::to_host(solver.stress_points().stress);
+  double max_stress = 0;
+  for (std::size_t j = 0; j < p.extent(0); ++j)
+    for (int c = 0; c < 4; ++c) max_stress = std::max(max_stress, std::abs(sigma(j, c)));
+  EXPECT_LT(max_stress, 1e-3);  // Pa, E = 1 MPa: a rigid translation (measured ~1e-5, round-off)
+  // Offsets of the first node's pair, in units of dx; every node must agree with it.
+  std::vector<double> out = {(p(0, 0) - x(0, 0)) / dx, (p(0, 1) - x(0, 1)) / dx, (p(1, 0) - x(0, 0)) / dx,
+                             (p(1, 1) - x(0, 1)) / dx};
+  for (std::size_t i = 0; i < x.extent(0); ++i)
+    for (int k = 0; k < 2; ++k)
+      for (int d = 0; d < 2; ++d) EXPECT_NEAR((p(2 * i + k, d) - x(i, d)) / dx, out[2 * k + d], 1e-9) << "node " << i;
+  return out;
+}
+
+TEST(StressParticleMotion, VelocityVectorAlignsThePairWithTheVelocityAndStaggersIt) {
+  const auto aligned = velocity_vector_offsets(1);
+  const double rx = std::cos(M_PI / 6) / 3, ry = std::sin(M_PI / 6) / 3 + 1.0 / 3;  // 0.2887, 0.5
+  EXPECT_NEAR(aligned[0], rx, 1e-9);
+  EXPECT_NEAR(aligned[1], ry, 1e-9);
+  EXPECT_NEAR(aligned[2], -rx, 1e-9);
+  EXPECT_NEAR(aligned[3], -ry, 1e-9);
+  const auto frozen = velocity_vector_offsets(1000);  // the filter has not run: initial IIB offsets
+  EXPECT_NEAR(frozen[0], 1.0 / 3, 1e-9);
+  EXPECT_NEAR(frozen[1], 1.0 / 3, 1e-9);
+  EXPECT_NEAR(frozen[2], -1.0 / 3, 1e-9);
+  EXPECT_NEAR(frozen[3], -1.0 / 3, 1e-9);
+}
+
+// Concentration criterion (Section 6.4.1, Eq. (6.1)): in place, every node keeps its initial
+// concentration and nothing is reset; with the stress-points carried away (here: all shifted by
+// 10 dx), every node's concentration drops to zero and each stress-point returns to its node's
+// position plus its initial offset.
+TEST(StressParticleMotion, ConcentrationCriterionResetsDiluteStressPoints) {
+  const auto nodes = spsph::make_lattice_nodes<2, MS>(block());
+  auto points = spsph::make_outside_stress_points<2, MS>(nodes, dx, spsph::OutsideConfiguration::IIB);
+  const spsph::CubicSplineKernel<2> w(1.2 * dx);
+  const std::size_t n = nodes.size(), m = points.size();
+  spsph::VectorField<2, MS> offset("offset", m);
+  spsph::stress_point_offsets(Exec(), points.position, nodes.position, points.owner, offset);
+  spsph::ScalarField<MS> c0("c0", n), c("c", n);
+  auto list = spsph::find_neighbours(Exec(), nodes.position, points.position, w.support_radius());
+  spsph::stress_point_concentration(Exec(), list, nodes.position, points.position, points.mass, points.density, w, c0);
+  const auto c0h = spsph::test::to_host(c0);
+  for (std::size_t i = 0; i < n; ++i) EXPECT_GT(c0h(i), 0.2) << i;  // interior ~1, edges ~0.5, corners ~0.25
+  EXPECT_EQ(
+      spsph::reset_dilute_stress_points(Exec(), c0, c0, 0.8, points.owner, nodes.position, offset, points.position), 0);
+  auto shifted = Kokkos::create_mirror(points.position);
+  Kokkos::deep_copy(shifted, points.position);
+  for (std::size_t j = 0; j < m; ++j) shifted(j, 0) += 10 * dx;
+  Kokkos::deep_copy(points.position, shifted);
+  list = spsph::find_neighbours(Exec(), nodes.position, points.position, w.support_radius());
+  spsph::stress_point_concentration(Exec(), list, nodes.position, points.position, points.mass, points.density, w, c);
+  EXPECT_EQ(
+      spsph::reset_dilute_stress_points(Exec(), c, c0, 0.8, points.owner, nodes.position, offset, points.position),
+      static_cast<int>(m));
+  const auto p = spsph::test::to_host(points.position);
+  const auto x = spsph::test::to_host(nodes.position);
+  const auto d = spsph::test::to_host(offset);
+  for (std::size_t j = 0; j < m; ++j)
+    for (int k = 0; k < 2; ++k) EXPECT_NEAR(p(j, k), x(j / 2, k) + d(j, k), 1e-12);
 }
 
 }  // namespace

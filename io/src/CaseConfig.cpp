@@ -55,6 +55,10 @@ const char* to_string(StressPointMotionRule m) {
       return "follow_node";
     case StressPointMotionRule::InterpolatedVelocity:
       return "interpolated_velocity";
+    case StressPointMotionRule::ConcentrationCriterion:
+      return "concentration_criterion";
+    case StressPointMotionRule::VelocityVector:
+      return "velocity_vector";
   }
   return "unknown";
 }

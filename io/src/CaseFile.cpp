@@ -6,6 +6,7 @@
 // from), then run the range/cross-field checks of validate_case with those locations.
 
 #include <spsph/io/CaseFile.hpp>
+#include <spsph/io/Names.hpp>
 
 #include <toml++/toml.h>
 
@@ -655,7 +656,9 @@ StressPointConfig read_stress_points(Reader& r, Section& top, int dim) {
   const toml::table* t = top.table("stress_points");
   if (!t) return sp;
   sp.given = true;
-  Section s(r, *t, "stress_points", {"approach", "configuration", "offset", "interpolation", "cspm", "motion"});
+  Section s(r, *t, "stress_points",
+            {"approach", "configuration", "offset", "interpolation", "cspm", "motion", "concentration_threshold",
+             "motion_filter_distance", "motion_filter_steps"});
   if (const auto a = s.choice("approach", {"inside", "outside"})) {
     sp.approach = *a == 0 ? StressPointApproach::Inside : StressPointApproach::Outside;
     if (!s.has("configuration")) sp.configuration = *a == 0 ? "SP2" : "IIB";
@@ -666,10 +669,14 @@ StressPointConfig read_stress_points(Reader& r, Section& top, int dim) {
     sp.transfer = static_cast<StressPointTransfer>(*m);
   if (const auto c = s.choice("cspm", {"both", "divergence", "velocity_gradient"}))
     sp.cspm = static_cast<StressPointCspm>(*c);
-  if (const auto mo = s.choice("motion", {"fixed", "follow_node", "interpolated_velocity"})) {
+  if (const auto mo = s.choice(
+          "motion", {"fixed", "follow_node", "interpolated_velocity", "concentration_criterion", "velocity_vector"})) {
     sp.motion = static_cast<StressPointMotionRule>(*mo);
     sp.motion_given = true;
   }
+  sp.concentration_threshold = s.number("concentration_threshold", sp.concentration_threshold);
+  sp.motion_filter_distance = s.number("motion_filter_distance", sp.motion_filter_distance);
+  if (const auto n = s.integer("motion_filter_steps")) sp.motion_filter_steps = *n;
   return sp;
 }
 
@@ -913,8 +920,23 @@ void validate(const CaseConfig& c, const Locator& where) {
            "\"interpolated_velocity\"");
     if (!me.update_positions && sp.motion != StressPointMotionRule::Fixed)
       fail("stress_points.motion", "stress-points move only with method.update_positions = true");
-    if (inside && sp.motion == StressPointMotionRule::FollowNode)
-      fail("stress_points.motion", "follow_node needs the outside approach (inside stress-points have no owner node)");
+    const bool owned_motion = sp.motion == StressPointMotionRule::FollowNode ||
+                              sp.motion == StressPointMotionRule::ConcentrationCriterion ||
+                              sp.motion == StressPointMotionRule::VelocityVector;
+    if (inside && owned_motion)
+      fail("stress_points.motion", "\"" + std::string(to_string(sp.motion)) +
+                                       "\" needs the outside approach (inside stress-points have no owner node)");
+    if (sp.motion == StressPointMotionRule::VelocityVector &&
+        (dim != 2 || (sp.configuration != "IIA" && sp.configuration != "IIB" && sp.configuration != "IIC" &&
+                      sp.configuration != "IID")))
+      fail("stress_points.motion", "velocity_vector needs 2D and two stress-points per node (IIA, IIB, IIC or IID)");
+    if (!(sp.concentration_threshold > 0 && sp.concentration_threshold <= 1))
+      fail("stress_points.concentration_threshold", "must be in (0, 1]; got " + fmt(sp.concentration_threshold));
+    if (!(sp.motion_filter_distance >= 0) || !std::isfinite(sp.motion_filter_distance))
+      fail("stress_points.motion_filter_distance",
+           "must be >= 0 (in units of dx); got " + fmt(sp.motion_filter_distance));
+    if (sp.motion_filter_steps < 1)
+      fail("stress_points.motion_filter_steps", "must be >= 1; got " + std::to_string(sp.motion_filter_steps));
     if (inside && sp.transfer == StressPointTransfer::OwnerAverage)
       fail("stress_points.interpolation",
            "owner_average needs the outside approach (inside stress-points have no owner)");

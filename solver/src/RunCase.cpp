@@ -687,7 +687,19 @@ RunResult run_stress_particle(const io::CaseConfig& config, const RunOptions& op
     case io::StressPointMotionRule::InterpolatedVelocity:
       settings.point_motion = StressPointMotion::InterpolatedVelocity;
       break;
+    case io::StressPointMotionRule::ConcentrationCriterion:
+      settings.point_motion = StressPointMotion::ConcentrationCriterion;
+      break;
+    case io::StressPointMotionRule::VelocityVector:
+      settings.point_motion = StressPointMotion::VelocityVector;
+      break;
   }
+  const auto& spc = config.stress_points;
+  settings.concentration_threshold = spc.concentration_threshold;
+  settings.velocity_vector_radius = spc.offset * config.dx;
+  settings.lattice_spacing = config.dx;
+  settings.motion_filter_distance = spc.motion_filter_distance * config.dx;
+  settings.motion_filter_steps = static_cast<int>(spc.motion_filter_steps);
   const auto which = config.stress_points.cspm;
   settings.cspm_divergence = config.method.cspm && which != io::StressPointCspm::VelocityGradient;
   settings.cspm_velocity_gradient = config.method.cspm && which != io::StressPointCspm::Divergence;

@@ -98,7 +98,7 @@ enum class StressPointTransfer { Shepard, Average, Mls, OwnerAverage };
 /// Which gradients method.cspm corrects in Stress-Particle SPH.
 enum class StressPointCspm { Both, Divergence, VelocityGradient };
 /// How stress-points move when method.update_positions is on (Section 6.0 (A), (D)).
-enum class StressPointMotionRule { Fixed, FollowNode, InterpolatedVelocity };
+enum class StressPointMotionRule { Fixed, FollowNode, InterpolatedVelocity, ConcentrationCriterion, VelocityVector };
 
 struct StressPointConfig {
   bool given = false;  // a [stress_points] table was present
@@ -120,6 +120,9 @@ struct StressPointConfig {
   /// interpolated_velocity (inside).
   StressPointMotionRule motion = StressPointMotionRule::Fixed;
   bool motion_given = false;
+  double concentration_threshold = 0.8;   // concentration_criterion: C_tol / C_i^0 (Section 6.4.1)
+  double motion_filter_distance = 0.125;  // velocity_vector: s_tol [dx] (Section 6.4.2)
+  long motion_filter_steps = 1000;        // velocity_vector: n_t
 };
 
 struct TimeConfig {

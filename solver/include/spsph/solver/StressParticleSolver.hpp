@@ -48,9 +48,11 @@
 namespace spsph {
 
 enum class StressPointMotion {
-  Fixed,                 // positions never change
-  FollowNode,            // x_sp = x_owner + d_sp, d_sp the initial offset (outside approach)
-  InterpolatedVelocity,  // x_sp += dt (u_sp^n + u_sp^{n+1}) / 2, u_sp interpolated from the nodes
+  Fixed,                   // positions never change
+  FollowNode,              // x_sp = x_owner + d_sp, d_sp the initial offset (outside approach)
+  InterpolatedVelocity,    // x_sp += dt (u_sp^n + u_sp^{n+1}) / 2, u_sp interpolated from the nodes
+  ConcentrationCriterion,  // InterpolatedVelocity, with a reset to the initial offsets where C_i < C_tol C_i^0
+  VelocityVector,          // 2 per node at x_i +- (r_x, r_y) along u_i, with the motion filter (2D)
 };
 
 enum class NodeStressPointTransfer {
@@ -77,6 +79,14 @@ struct StressParticleSettings {
   Real neighbour_skin = 0.1;  // Verlet skin, fraction of the support radius (moving positions only)
   /// Nodes with no stress-point neighbour get zero velocity (the inside approach's remedy, L1990).
   bool zero_isolated_node_velocity = true;
+  Real concentration_threshold = 0.8;  // ConcentrationCriterion: C_tol / C_i^0 (the thesis adopts 0.8)
+  // VelocityVector: offset r [m] along u, the lattice spacing dx [m] (staggering fix: components
+  // below dx/5 grow by dx/3), and the motion filter: re-orient nodes that moved more than
+  // motion_filter_distance [m] over the last motion_filter_steps steps (thesis: 0.125 dx, 1000).
+  Real velocity_vector_radius = 0;
+  Real lattice_spacing = 0;
+  Real motion_filter_distance = 0;
+  int motion_filter_steps = 1;
 };
 
 template <int Dim, class Material, class Kernel, class ExecSpace = DefaultExecSpace>
@@ -112,21 +122,44 @@ class StressParticleSolver {
     s_stage_ = Stress("rk4.s_stage", m), s_acc_ = Stress("rk4.s_acc", m), s_rate_ = Stress("rk4.s_rate", m);
     e_stage_ = Scalar("rk4.e_stage", m), e_acc_ = Scalar("rk4.e_acc", m), e_rate_ = Scalar("rk4.e_rate", m);
     displacement_scratch_ = Vector("nodes.displacement_scratch", n);
-    if (settings.point_motion == StressPointMotion::FollowNode) {
+    const auto motion = settings.point_motion;
+    const bool owned_motion = motion == StressPointMotion::FollowNode ||
+                              motion == StressPointMotion::ConcentrationCriterion ||
+                              motion == StressPointMotion::VelocityVector;
+    if (motion == StressPointMotion::VelocityVector &&
+        (Dim != 2 || m != 2 * n || !(settings.velocity_vector_radius > 0) || !(settings.lattice_spacing > 0) ||
+         settings.motion_filter_steps < 1))
+      throw std::invalid_argument(
+          "StressParticleSolver: the velocity-vector approach needs 2D, two stress-points per node, r > 0, dx > 0 "
+          "and motion_filter_steps >= 1");
+    if (owned_motion) {
       auto owner = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), points_.owner);
       for (std::size_t j = 0; j < m; ++j)
         if (owner(j) < 0)
           throw std::invalid_argument(
-              "StressParticleSolver: follow-the-node motion needs owned (outside) stress-points");
+              "StressParticleSolver: this stress-point motion needs owned (outside) stress-points");
       point_offset_ = Vector("stress_points.offset", m);
       stress_point_offsets(exec_, points_.position, nodes_.position, points_.owner, point_offset_);
     }
-    if (settings.point_motion == StressPointMotion::InterpolatedVelocity) {
+    if (motion == StressPointMotion::InterpolatedVelocity || motion == StressPointMotion::ConcentrationCriterion)
       sp_velocity_old_ = Vector("stress_points.velocity_old", m);
+    if (motion == StressPointMotion::ConcentrationCriterion) {
+      initial_offset_ = Vector("stress_points.initial_offset", m);
+      Kokkos::deep_copy(exec_, initial_offset_, point_offset_);
+      concentration_ = Scalar("nodes.concentration", n);
+      initial_concentration_ = Scalar("nodes.initial_concentration", n);
+    }
+    if (motion == StressPointMotion::VelocityVector) {
+      mobile_ = FlagField<memory_space>("nodes.mobile", n);  // all frozen until the first filter pass
+      filter_reference_ = Vector("nodes.filter_reference", n);
+      Kokkos::deep_copy(exec_, filter_reference_, nodes_.position);
     }
     node_position_at_build_ = Vector("nodes.position_at_build", n);
     point_position_at_build_ = Vector("stress_points.position_at_build", m);
     refresh_geometry(true);
+    if (motion == StressPointMotion::ConcentrationCriterion)
+      stress_point_concentration(exec_, node_to_points_, nodes_.position, points_.position, points_.mass,
+                                 points_.density, kernel_, initial_concentration_);
     if (m > 0) {
       auto rho0 = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Kokkos::subview(points_.density, 0));
       sound_speed_ = material_.sound_speed(rho0());
@@ -193,6 +226,8 @@ class StressParticleSolver {
   /// Nodes with no stress-point neighbour at the last geometry refresh (held at zero velocity when
   /// settings.zero_isolated_node_velocity).
   int isolated_nodes() const { return isolated_nodes_; }
+  /// Concentration criterion: stress-points moved back to their initial offsets so far.
+  long reset_stress_points() const { return reset_stress_points_; }
 
  private:
   /// Neighbour lists (rebuilt when `force` or when a particle moved more than half the skin since
@@ -249,17 +284,38 @@ class StressParticleSolver {
   /// The once-per-step move: nodes by Eq. (4.113) or XSPH, stress-points by their motion rule, then
   /// the geometry refresh.
   void move_particles(Real dt) {
-    if (settings_.point_motion == StressPointMotion::InterpolatedVelocity) {  // u_sp^n and u_sp^{n+1}
+    const auto motion = settings_.point_motion;
+    const bool interpolated =
+        motion == StressPointMotion::InterpolatedVelocity || motion == StressPointMotion::ConcentrationCriterion;
+    if (interpolated) {  // u_sp^n and u_sp^{n+1}
       apply_interpolation_weights(exec_, point_to_nodes_, point_pairs_.phi, u_old_, sp_velocity_old_);
       apply_interpolation_weights(exec_, point_to_nodes_, point_pairs_.phi, nodes_.velocity, points_.velocity);
     }
     update_positions(exec_, node_to_nodes_, nodes_.position, nodes_.velocity, u_old_, nodes_.mass, nodes_.density,
                      kernel_, dt, settings_.xsph_epsilon, true, displacement_, displacement_scratch_);
-    if (settings_.point_motion == StressPointMotion::FollowNode)
-      follow_owner_nodes(exec_, points_.position, nodes_.position, points_.owner, point_offset_);
-    else
+    if (interpolated) {
       advance_with_mean_velocity(exec_, points_.position, sp_velocity_old_, points_.velocity, dt);
+    } else {
+      if (motion == StressPointMotion::VelocityVector) {
+        if ((steps_ + 1) % settings_.motion_filter_steps == 0)
+          update_mobility(exec_, nodes_.position, filter_reference_, settings_.motion_filter_distance, mobile_);
+        const Real dx = settings_.lattice_spacing;
+        if constexpr (Dim == 2)
+          orient_by_velocity(exec_, nodes_.velocity, mobile_, settings_.velocity_vector_radius, dx / 5, dx / 3,
+                             point_offset_);
+      }
+      follow_owner_nodes(exec_, points_.position, nodes_.position, points_.owner, point_offset_);
+    }
     refresh_geometry(false);
+    if (motion == StressPointMotion::ConcentrationCriterion) {  // Section 6.4.1, after the update
+      stress_point_concentration(exec_, node_to_points_, nodes_.position, points_.position, points_.mass,
+                                 points_.density, kernel_, concentration_);
+      const int moved =
+          reset_dilute_stress_points(exec_, concentration_, initial_concentration_, settings_.concentration_threshold,
+                                     points_.owner, nodes_.position, initial_offset_, points_.position);
+      reset_stress_points_ += moved;
+      if (moved > 0) refresh_geometry(false);
+    }
   }
 
   /// One stage's rates: the node loop (stress transfer, BCs, momentum) and the stress-point loop
@@ -290,6 +346,10 @@ class StressParticleSolver {
   Vector displacement_scratch_;
   long list_builds_ = 0;
   FlagField<memory_space> isolated_;  // nodes without stress-point neighbours
+  Vector initial_offset_, filter_reference_;
+  Scalar concentration_, initial_concentration_;
+  FlagField<memory_space> mobile_;
+  long reset_stress_points_ = 0;
   int isolated_nodes_ = 0;
   Stress node_stress_;
   ComponentField<1, memory_space> node_plastic_strain_;
