@@ -28,11 +28,8 @@ void average_interpolate(const ExecSpace& exec, const NeighbourList<MemorySpace>
                          const nondeduced_t<ScalarField<MemorySpace>>& /*source_density*/, const Kernel& kernel,
                          const nondeduced_t<ConstMultiField<MemorySpace>>& source_field,
                          const nondeduced_t<MultiField<MemorySpace>>& target_field) {
+  check_interpolation_fields("average_interpolate", list, target_position, source_field, target_field);
   const int ncomp = static_cast<int>(source_field.extent(1));
-  if (ncomp > max_interpolated_components || static_cast<int>(target_field.extent(1)) != ncomp)
-    throw std::invalid_argument("average_interpolate: component counts differ or exceed the maximum");
-  if (target_field.extent(0) != list.num_targets() || target_position.extent(0) != list.num_targets())
-    throw std::invalid_argument("average_interpolate: target sizes do not match the neighbour list");
   Kokkos::parallel_for(
       "spsph::average_interpolate", Kokkos::RangePolicy<ExecSpace>(exec, 0, list.num_targets()),
       KOKKOS_LAMBDA(const int i) {

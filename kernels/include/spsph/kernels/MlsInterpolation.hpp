@@ -61,11 +61,8 @@ void mls_interpolate(const ExecSpace& exec, const NeighbourList<MemorySpace>& li
                      const nondeduced_t<ScalarField<MemorySpace>>& /*source_density*/, const Kernel& kernel,
                      const nondeduced_t<ConstMultiField<MemorySpace>>& source_field,
                      const nondeduced_t<MultiField<MemorySpace>>& target_field) {
+  check_interpolation_fields("mls_interpolate", list, target_position, source_field, target_field);
   const int ncomp = static_cast<int>(source_field.extent(1));
-  if (ncomp > max_interpolated_components || static_cast<int>(target_field.extent(1)) != ncomp)
-    throw std::invalid_argument("mls_interpolate: component counts differ or exceed the maximum");
-  if (target_field.extent(0) != list.num_targets() || target_position.extent(0) != list.num_targets())
-    throw std::invalid_argument("mls_interpolate: target sizes do not match the neighbour list");
   using Moment = Eigen::Matrix<Real, Dim + 1, Dim + 1>;
   const Real inv_radius = 1 / kernel.support_radius();
   const Real tolerance = mls_relative_det_tolerance;

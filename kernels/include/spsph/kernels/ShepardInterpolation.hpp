@@ -11,6 +11,7 @@
 #include <spsph/kernels/NeighbourList.hpp>
 
 #include <stdexcept>
+#include <string>
 
 namespace spsph {
 
@@ -24,6 +25,18 @@ using nondeduced_t = typename nondeduced<T>::type;
 /// Largest number of components interpolated in one pass (3D stress has 6).
 constexpr int max_interpolated_components = 9;
 
+/// The size checks every interpolation kernel makes (`name` prefixes the message): equal component
+/// counts within max_interpolated_components, and one target row per list target.
+template <class List, class TargetPositions, class SourceField, class TargetField>
+void check_interpolation_fields(const char* name, const List& list, const TargetPositions& target_position,
+                                const SourceField& source_field, const TargetField& target_field) {
+  const int ncomp = static_cast<int>(source_field.extent(1));
+  if (ncomp > max_interpolated_components || static_cast<int>(target_field.extent(1)) != ncomp)
+    throw std::invalid_argument(std::string(name) + ": component counts differ or exceed the maximum");
+  if (target_field.extent(0) != list.num_targets() || target_position.extent(0) != list.num_targets())
+    throw std::invalid_argument(std::string(name) + ": target sizes do not match the neighbour list");
+}
+
 /// Interpolates every component of source_field (one row per source particle) onto the targets.
 /// A target with no neighbour (zero weight) gets zero.
 template <class ExecSpace, int Dim, class MemorySpace, class Kernel>
@@ -34,11 +47,8 @@ void shepard_interpolate(const ExecSpace& exec, const NeighbourList<MemorySpace>
                          const nondeduced_t<ScalarField<MemorySpace>>& source_density, const Kernel& kernel,
                          const nondeduced_t<ConstMultiField<MemorySpace>>& source_field,
                          const nondeduced_t<MultiField<MemorySpace>>& target_field) {
+  check_interpolation_fields("shepard_interpolate", list, target_position, source_field, target_field);
   const int ncomp = static_cast<int>(source_field.extent(1));
-  if (ncomp > max_interpolated_components || static_cast<int>(target_field.extent(1)) != ncomp)
-    throw std::invalid_argument("shepard_interpolate: component counts differ or exceed the maximum");
-  if (target_field.extent(0) != list.num_targets() || target_position.extent(0) != list.num_targets())
-    throw std::invalid_argument("shepard_interpolate: target sizes do not match the neighbour list");
   Kokkos::parallel_for(
       "spsph::shepard_interpolate", Kokkos::RangePolicy<ExecSpace>(exec, 0, list.num_targets()),
       KOKKOS_LAMBDA(const int i) {
