@@ -1,5 +1,6 @@
 // Case-file keys of the run-out features: [[wall]], artificial stress, particle shifting, the AV
-// sound speed and the stress-point adaptations; each bad value is reported under its key.
+// sound speed, the stress-point adaptations, stress-point XSPH and configuration IIIA; each bad
+// value is reported under its key.
 
 #include <spsph/io/CaseFile.hpp>
 
@@ -83,6 +84,32 @@ TEST(CaseFileWalls, TreatmentsAreCheckedAgainstTheMethod) {
   expect_error(std_case, "method.artificial_viscosity.sound_speed", ">= 0",
                {"method.artificial_viscosity.sound_speed=-1"});
   expect_error(sp, "stress_points.adaptation_speed", ">= 0", {"stress_points.adaptation_speed=-0.1"});
+}
+
+TEST(CaseFileWalls, StressPointXsphFollowsTheNodesXsphAndIsChecked) {
+  const std::string inside = bundled("collapse_noncohesive_coarse_inside");
+  const auto c = spsph::io::parse_case_string(inside, "case.toml", {"method.xsph_epsilon=0.5"});
+  EXPECT_TRUE(c.stress_points.xsph);  // on by default: stress-points take the nodes' XSPH moves
+  EXPECT_FALSE(
+      spsph::io::parse_case_string(inside, "case.toml", {"method.xsph_epsilon=0.5", "stress_points.xsph=false"})
+          .stress_points.xsph);
+  // Asked for explicitly where it cannot act: no XSPH on the nodes, or stress-points that follow
+  // their owner node.
+  expect_error(inside, "stress_points.xsph", "method.xsph_epsilon > 0", {"stress_points.xsph=true"});
+  expect_error(bundled("collapse_cohesive_coarse_sp"), "stress_points.xsph", "interpolated_velocity",
+               {"stress_points.xsph=true"});
+  EXPECT_NO_THROW(
+      spsph::io::parse_case_string(bundled("collapse_cohesive_coarse_sp"), "case.toml", {"stress_points.xsph=false"}));
+}
+
+TEST(CaseFileWalls, ConfigurationIIIAIsTwoDimensional) {
+  const auto c = spsph::io::parse_case_string(bundled("collapse_noncohesive_coarse_sp"), "case.toml",
+                                              {"stress_points.configuration=\"IIIA\""});
+  EXPECT_EQ(c.stress_points.configuration, "IIIA");
+  expect_error(bundled("bar1d_dyka1995_sp"), "stress_points.configuration", "2D only",
+               {"stress_points.configuration=\"IIIA\""});
+  expect_error(bundled("collapse_noncohesive_coarse_sp"), "stress_points.configuration", "IIIA",
+               {"stress_points.configuration=\"IIIB\""});
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
-// Stress-point motion (Section 6.0 (A) follow-the-node and (D) interpolated velocity): a free
+// Stress-point motion (Section 6.0 (A) follow-the-node and (D) interpolated velocity, with and
+// without XSPH, which moves the stress-points by the nodes' interpolated XSPH moves): a free
 // block in rigid translation must translate exactly, nodes and stress-points alike, through several
 // neighbour-list rebuilds, and stay stress-free; a case with small displacements gives the same
 // answer with and without moving the particles.
@@ -14,6 +15,7 @@
 #include <spsph/solver/StressParticleSolver.hpp>
 
 #include <cmath>
+#include <cstdio>
 
 namespace {
 
@@ -36,7 +38,8 @@ struct Translation {
   long builds = 0;
 };
 
-Translation translate(bool outside, spsph::StressPointMotion motion, spsph::InterpolationMethod method) {
+Translation translate(bool outside, spsph::StressPointMotion motion, spsph::InterpolationMethod method,
+                      Real xsph_epsilon = 0) {
   auto nodes = spsph::make_lattice_nodes<2, MS>(block());
   auto v = Kokkos::create_mirror_view(nodes.velocity);
   for (std::size_t i = 0; i < nodes.size(); ++i) v(i, 0) = u_x, v(i, 1) = u_y;
@@ -57,6 +60,7 @@ Translation translate(bool outside, spsph::StressPointMotion motion, spsph::Inte
   settings.update_positions = true;
   settings.point_motion = motion;
   settings.interpolation = method;
+  settings.xsph_epsilon = xsph_epsilon;
   settings.cspm_velocity_gradient = settings.cspm_divergence = true;
   spsph::StressParticleSolver<2, spsph::LinearElastic, spsph::CubicSplineKernel<2>, Exec> solver(
       nodes, points, soil, spsph::CubicSplineKernel<2>(settings.smoothing_length), settings,
@@ -98,6 +102,90 @@ TEST(StressParticleMotion, InterpolatedVelocityTranslatesRigidlyForEveryInterpol
       EXPECT_LT(r.max_stress, 1e-3) << spsph::to_string(method);
       EXPECT_GT(r.builds, 5);
     }
+}
+
+// XSPH leaves a uniform velocity alone, so with it the block still translates rigidly, nodes and
+// stress-points (which then move by the nodes' interpolated XSPH moves) alike.
+TEST(StressParticleMotion, InterpolatedVelocityWithXsphTranslatesRigidly) {
+  for (const bool outside : {false, true}) {
+    const auto r =
+        translate(outside, spsph::StressPointMotion::InterpolatedVelocity, spsph::InterpolationMethod::Shepard, 0.5);
+    EXPECT_LT(r.node_error, 1e-12);
+    EXPECT_LT(r.point_error, 1e-12);
+    EXPECT_LT(r.max_stress, 1e-6);
+    EXPECT_GT(r.builds, 5);
+  }
+}
+
+struct XsphStep {
+  double oracle_error = 0;  // |dx_sp - sum_j phi_sj dx_j|, max over the stress-points [m]
+  double largest_move = 0;  // max |dx_sp| [m]
+};
+
+// One step of a block with a non-uniform velocity field. Oracle (brute force, on the host): the
+// nodes' actual moves dx_j = x_j^1 - x_j^0, interpolated to each stress-point with the Shepard
+// weights phi_sj = V_j W_sj / sum_k V_k W_sk of the geometry before the step.
+XsphStep xsph_step(bool outside, bool point_xsph) {
+  auto nodes = spsph::make_lattice_nodes<2, MS>(block());
+  auto v = Kokkos::create_mirror_view(nodes.velocity);
+  const auto xh = spsph::test::to_host(nodes.position);
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    v(i, 0) = 0.2 * std::sin(3.0 * xh(i, 1)) + 0.05 * std::cos(7.0 * xh(i, 0));
+    v(i, 1) = 0.1 * std::cos(2.0 * xh(i, 0)) * std::sin(5.0 * xh(i, 1));
+  }
+  Kokkos::deep_copy(nodes.velocity, v);
+  auto points = outside ? spsph::make_outside_stress_points<2, MS>(nodes, dx, spsph::OutsideConfiguration::IIB)
+                        : spsph::make_inside_stress_points<2, MS>(block(), spsph::InsideConfiguration::SP2);
+  const auto x0 = Kokkos::create_mirror(nodes.position);
+  const auto p0 = Kokkos::create_mirror(points.position);
+  Kokkos::deep_copy(x0, nodes.position);
+  Kokkos::deep_copy(p0, points.position);
+  spsph::LinearElastic soil;
+  soil.young_modulus = 1e6;
+  soil.poisson_ratio = 0.3;
+  spsph::StressParticleSettings<2> settings;
+  settings.smoothing_length = 1.2 * dx;
+  settings.dt = 2e-3;
+  settings.update_positions = true;
+  settings.point_motion = spsph::StressPointMotion::InterpolatedVelocity;
+  settings.xsph_epsilon = 0.5;
+  settings.point_xsph = point_xsph;
+  const spsph::CubicSplineKernel<2> kernel(settings.smoothing_length);
+  spsph::StressParticleSolver<2, spsph::LinearElastic, spsph::CubicSplineKernel<2>, Exec> solver(
+      nodes, points, soil, kernel, settings, spsph::NodeConstraints<2, MS>());
+  solver.step();
+  const auto x1 = spsph::test::to_host(solver.nodes().position);
+  const auto p1 = spsph::test::to_host(solver.stress_points().position);
+  const auto mass = spsph::test::to_host(solver.nodes().mass);
+  const auto rho = spsph::test::to_host(solver.nodes().density);
+  XsphStep r;
+  for (std::size_t s = 0; s < p0.extent(0); ++s) {
+    double sum_w = 0, move[2] = {0, 0};
+    for (std::size_t j = 0; j < x0.extent(0); ++j) {
+      const double w = mass(j) / rho(j) * kernel.value(std::hypot(p0(s, 0) - x0(j, 0), p0(s, 1) - x0(j, 1)));
+      sum_w += w;
+      for (int d = 0; d < 2; ++d) move[d] += w * (x1(j, d) - x0(j, d));
+    }
+    for (int d = 0; d < 2; ++d) {
+      r.oracle_error = std::max(r.oracle_error, std::abs(p1(s, d) - p0(s, d) - move[d] / sum_w));
+      r.largest_move = std::max(r.largest_move, std::abs(p1(s, d) - p0(s, d)));
+    }
+  }
+  return r;
+}
+
+TEST(StressParticleMotion, XsphStressPointsMoveWithTheInterpolatedNodeMoves) {
+  for (const bool outside : {false, true}) {
+    const auto with = xsph_step(outside, true);
+    EXPECT_GT(with.largest_move, 1e-4);  // about 0.2 m/s x 2 ms
+    EXPECT_LT(with.oracle_error, 1e-12 * with.largest_move) << (outside ? "IIB" : "SP2");
+    // Without it the stress-points keep Eq. (4.113) with their own velocity, which misses the
+    // nodes' XSPH correction: the oracle must be able to tell the two apart.
+    const auto without = xsph_step(outside, false);
+    EXPECT_GT(without.oracle_error, 1e-3 * without.largest_move) << (outside ? "IIB" : "SP2");
+    std::printf("%s: largest stress-point move %.3e m; from the oracle %.1e m with XSPH, %.1e m without\n",
+                outside ? "IIB" : "SP2", with.largest_move, with.oracle_error, without.oracle_error);
+  }
 }
 
 TEST(StressParticleMotion, FixedNodesNeedFixedStressPointsAndViceVersa) {

@@ -1,6 +1,6 @@
 // Patch test of Stress-Particle SPH (issue 4): on a uniform 2D lattice with a linear velocity
 // field u = u0 + G x, every interpolation method (Average, SPH-CSPM/Shepard, MLS) and every
-// stress-point configuration (inside SP1, SP2, SP3, reflected SP2, SP4; outside IA-IID) gives the
+// stress-point configuration (inside SP1, SP2, SP3, reflected SP2, SP4; outside IA-IIIA) gives the
 // exact velocity gradient G on the interior stress-points, with the CSPM-corrected gradient
 // (Eqs. (4.79)-(4.81)) of Eq. (4.153).
 //
@@ -96,7 +96,7 @@ std::vector<Layout> all_layouts() {
     out.push_back({spsph::to_string(c), spsph::make_inside_stress_points<2, MS>(block(), c)});
   using OC = spsph::OutsideConfiguration;
   const auto nodes = spsph::make_lattice_nodes<2, MS>(block());
-  for (auto c : {OC::IA, OC::IB, OC::IIA, OC::IIB, OC::IIC, OC::IID})
+  for (auto c : {OC::IA, OC::IB, OC::IIA, OC::IIB, OC::IIC, OC::IID, OC::IIIA})
     out.push_back({spsph::to_string(c), spsph::make_outside_stress_points<2, MS>(nodes, dx, c)});
   return out;
 }

@@ -28,9 +28,9 @@ using Host = Kokkos::HostSpace;
 const std::vector<InsideConfiguration> all_inside = {InsideConfiguration::SP1, InsideConfiguration::SP2,
                                                      InsideConfiguration::SP3, InsideConfiguration::SP2Reflected,
                                                      InsideConfiguration::SP4};
-const std::vector<OutsideConfiguration> all_outside = {OutsideConfiguration::IA,  OutsideConfiguration::IB,
-                                                       OutsideConfiguration::IIA, OutsideConfiguration::IIB,
-                                                       OutsideConfiguration::IIC, OutsideConfiguration::IID};
+const std::vector<OutsideConfiguration> all_outside = {
+    OutsideConfiguration::IA,  OutsideConfiguration::IB,  OutsideConfiguration::IIA, OutsideConfiguration::IIB,
+    OutsideConfiguration::IIC, OutsideConfiguration::IID, OutsideConfiguration::IIIA};
 
 spsph::LatticeBlock<2> block2(int nx, int ny, Real dx, Real x0 = 0.0, Real y0 = 0.0) {
   spsph::LatticeBlock<2> b;
@@ -91,6 +91,7 @@ TEST(StressPointLayout, PointsPerQuadAndPerNode) {
   for (auto c :
        {OutsideConfiguration::IIA, OutsideConfiguration::IIB, OutsideConfiguration::IIC, OutsideConfiguration::IID})
     EXPECT_EQ(spsph::stress_points_per_node(c), 2);
+  EXPECT_EQ(spsph::stress_points_per_node(OutsideConfiguration::IIIA), 3);
 }
 
 TEST(StressPointLayout, ParseRoundTripsAndRejectsUnknownNames) {
@@ -106,13 +107,14 @@ TEST(StressPointLayout, ParseRoundTripsAndRejectsUnknownNames) {
     EXPECT_NE(what.find("'SP5'"), std::string::npos) << what;
     EXPECT_NE(what.find("SP1, SP2, SP3, SP2Reflected, SP4"), std::string::npos) << what;
   }
+  EXPECT_EQ(spsph::parse_outside_configuration("IIIA"), OutsideConfiguration::IIIA);
   try {
-    spsph::parse_outside_configuration("IIIA");  // three per node: geometry not given in the text
-    FAIL() << "IIIA accepted";
+    spsph::parse_outside_configuration("IIIB");
+    FAIL() << "IIIB accepted";
   } catch (const std::invalid_argument& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("'IIIA'"), std::string::npos) << what;
-    EXPECT_NE(what.find("IA, IB, IIA, IIB, IIC, IID"), std::string::npos) << what;
+    EXPECT_NE(what.find("'IIIB'"), std::string::npos) << what;
+    EXPECT_NE(what.find("IA, IB, IIA, IIB, IIC, IID, IIIA"), std::string::npos) << what;
   }
   EXPECT_THROW(spsph::parse_inside_configuration("sp1"), std::invalid_argument);
   EXPECT_THROW(spsph::parse_outside_configuration(""), std::invalid_argument);
@@ -321,10 +323,11 @@ TEST(StressPointLayout, OutsideOffsetsPerConfiguration) {
   const std::map<OutsideConfiguration, std::vector<Point>> signs = {
       {OutsideConfiguration::IA, {{1, 1}}},
       {OutsideConfiguration::IB, {{-1, 1}}},
-      {OutsideConfiguration::IIA, {{-1, -1}, {1, -1}}},  // two below
-      {OutsideConfiguration::IIB, {{1, 1}, {-1, -1}}},   // upper-right / lower-left
-      {OutsideConfiguration::IIC, {{-1, 1}, {1, 1}}},    // two above
-      {OutsideConfiguration::IID, {{-1, 1}, {1, -1}}},   // upper-left / lower-right
+      {OutsideConfiguration::IIA, {{-1, -1}, {1, -1}}},           // two below
+      {OutsideConfiguration::IIB, {{1, 1}, {-1, -1}}},            // upper-right / lower-left
+      {OutsideConfiguration::IIC, {{-1, 1}, {1, 1}}},             // two above
+      {OutsideConfiguration::IID, {{-1, 1}, {1, -1}}},            // upper-left / lower-right
+      {OutsideConfiguration::IIIA, {{-1, -1}, {1, -1}, {1, 1}}},  // IIA + IA (our reading)
   };
   spsph::StressPointLayoutOptions options;
   options.offset_fraction = l;
@@ -365,12 +368,18 @@ TEST(StressPointLayout, OutsideMassIsConservedExactly) {
       per_node[static_cast<std::size_t>(owner(p))] += m(p);
       total += m(p);
     }
-    Real grouped_total = 0;  // summed node by node, in the order of host_sum(nodes.mass)
+    Real grouped_total = 0;        // summed node by node, in the order of host_sum(nodes.mass)
+    const bool exact = n_sp != 3;  // m / 2 + m / 2 == m: halving is exact; thirds are not
     for (std::size_t i = 0; i < nodes.size(); ++i) {
-      EXPECT_EQ(per_node[i], mn(i));  // m / 2 + m / 2 == m: halving is exact
+      if (exact) {
+        EXPECT_EQ(per_node[i], mn(i));
+      }
+      EXPECT_NEAR(per_node[i], mn(i), 4e-16 * mn(i));
       grouped_total += per_node[i];
     }
-    EXPECT_EQ(grouped_total, node_total) << spsph::to_string(c);
+    if (exact) {
+      EXPECT_EQ(grouped_total, node_total) << spsph::to_string(c);
+    }
     // In stress-point order the sum differs only by round-off (882 terms).
     EXPECT_NEAR(total, node_total, 1e-13 * node_total) << spsph::to_string(c);
   }
@@ -484,6 +493,9 @@ TEST(StressPointLayout, OneDimensionalBar) {
     }
     EXPECT_NEAR(host_sum(sp.mass), host_sum(nodes.mass), 1e-12 * host_sum(nodes.mass));
   }
+  // IIIA would stack two of its three stress-points on one spot in 1D.
+  EXPECT_THROW((spsph::make_outside_stress_points<1, Space>(nodes, b.spacing, OutsideConfiguration::IIIA)),
+               std::invalid_argument);
   const auto ia = spsph::test::to_host(
       spsph::make_outside_stress_points<1, Space>(nodes, b.spacing, OutsideConfiguration::IA).position);
   const auto ib = spsph::test::to_host(

@@ -691,7 +691,7 @@ StressPointConfig read_stress_points(Reader& r, Section& top, int dim) {
   Section s(r, *t, "stress_points",
             {"approach", "configuration", "offset", "interpolation", "cspm", "motion", "concentration_threshold",
              "motion_filter_distance", "motion_filter_steps", "boundary_adaptation", "adaptation_speed",
-             "isolated_adaptation"});
+             "isolated_adaptation", "xsph"});
   if (const auto a = s.choice("approach", {"inside", "outside"})) {
     sp.approach = *a == 0 ? StressPointApproach::Inside : StressPointApproach::Outside;
     if (!s.has("configuration")) sp.configuration = *a == 0 ? "SP2" : "IIB";
@@ -713,6 +713,8 @@ StressPointConfig read_stress_points(Reader& r, Section& top, int dim) {
   sp.boundary_adaptation = s.boolean("boundary_adaptation", sp.boundary_adaptation);
   sp.adaptation_speed = s.number("adaptation_speed", sp.adaptation_speed);
   sp.isolated_adaptation = s.boolean("isolated_adaptation", sp.isolated_adaptation);
+  sp.xsph_given = s.has("xsph");
+  sp.xsph = s.boolean("xsph", sp.xsph);
   return sp;
 }
 
@@ -993,7 +995,7 @@ void validate(const CaseConfig& c, const Locator& where) {
   if (me.method == Method::StressParticleSph) {
     const bool inside = sp.approach == StressPointApproach::Inside;
     const std::vector<std::string_view> inside_names = {"SP1", "SP2", "SP3", "SP2_reflected", "SP4"};
-    const std::vector<std::string_view> outside_names = {"IA", "IB", "IIA", "IIB", "IIC", "IID"};
+    const std::vector<std::string_view> outside_names = {"IA", "IB", "IIA", "IIB", "IIC", "IID", "IIIA"};
     const auto& names = inside ? inside_names : outside_names;
     if (std::find(names.begin(), names.end(), sp.configuration) == names.end())
       fail("stress_points.configuration", std::string("expected one of ") + join(names) + " for the " +
@@ -1001,6 +1003,8 @@ void validate(const CaseConfig& c, const Locator& where) {
                                               in_quotes(sp.configuration));
     if (inside && dim == 1)
       fail("stress_points.approach", "the inside approach is defined in 2D only; 1D bars use \"outside\"");
+    if (!inside && dim == 1 && sp.configuration == "IIIA")
+      fail("stress_points.configuration", "IIIA (three stress-points per node) is defined in 2D only");
     if (dim == 3) fail("stress_points", "stress-point layouts are defined in 1D and 2D only (the thesis has no 3D)");
     if (!(sp.offset > 0 && sp.offset <= 0.5))
       fail("stress_points.offset",
@@ -1021,6 +1025,13 @@ void validate(const CaseConfig& c, const Locator& where) {
         (dim != 2 || (sp.configuration != "IIA" && sp.configuration != "IIB" && sp.configuration != "IIC" &&
                       sp.configuration != "IID")))
       fail("stress_points.motion", "velocity_vector needs 2D and two stress-points per node (IIA, IIB, IIC or IID)");
+    const bool interpolated_motion = sp.motion == StressPointMotionRule::InterpolatedVelocity ||
+                                     sp.motion == StressPointMotionRule::ConcentrationCriterion;
+    if (sp.xsph_given && sp.xsph && !(interpolated_motion && me.xsph_epsilon > 0))
+      fail("stress_points.xsph",
+           "moves the stress-points with the nodes' XSPH velocity, interpolated; it needs method.xsph_epsilon > 0 "
+           "and motion = \"interpolated_velocity\" or \"concentration_criterion\" (the other motions place the "
+           "stress-points from their owner node)");
     if (!(sp.concentration_threshold > 0 && sp.concentration_threshold <= 1))
       fail("stress_points.concentration_threshold", "must be in (0, 1]; got " + fmt(sp.concentration_threshold));
     if (!(sp.motion_filter_distance >= 0) || !std::isfinite(sp.motion_filter_distance))

@@ -917,6 +917,7 @@ RunResult run_stress_particle(const io::CaseConfig& config, const RunOptions& op
   }
   const auto& spc = config.stress_points;
   settings.concentration_threshold = spc.concentration_threshold;
+  settings.point_xsph = spc.xsph;
   settings.velocity_vector_radius = spc.offset * config.dx;
   settings.lattice_spacing = config.dx;
   settings.motion_filter_distance = spc.motion_filter_distance * config.dx;

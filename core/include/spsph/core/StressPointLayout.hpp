@@ -5,7 +5,7 @@
 //  * inside approach: a fixed set of stress-points inside every virtual quadrilateral of four
 //    neighbouring nodes (Figure 4.7: SP1, SP2, SP3; Section 5.3 L1928: reflected SP2 and SP4);
 //  * outside approach: every node owns n_sp stress-points at (+-r_x, +-r_y), r_x = r_y = r = l dx,
-//    0 < l <= 1/2, Eq. (4.138) (Figure 4.8, labels of Figure 6.1: IA, IB, IIA-IID).
+//    0 < l <= 1/2, Eq. (4.138) (Figure 4.8, labels of Figure 6.1: IA, IB, IIA-IID, IIIA).
 //
 // The configurations are defined by the thesis in 2D. In 1D the text defines only the bar of
 // Dyka, Randles and Ingel (1995): two stress-points "on either side of each node" (L979, L1555),
@@ -46,12 +46,13 @@ enum class InsideConfiguration {
 
 /// Stress-points owned by each node (outside approach), at (sx r, sy r) with signs sx, sy = +-1.
 enum class OutsideConfiguration {
-  IA,   // 1: (+r, +r), right of the node
-  IB,   // 1: (-r, +r), left of the node (IA mirrored)
-  IIA,  // 2: (-r, -r), (+r, -r): both below
-  IIB,  // 2: (+r, +r), (-r, -r): upper-right / lower-left diagonal
-  IIC,  // 2: (-r, +r), (+r, +r): both above
-  IID,  // 2: (-r, +r), (+r, -r): upper-left / lower-right diagonal
+  IA,    // 1: (+r, +r), right of the node
+  IB,    // 1: (-r, +r), left of the node (IA mirrored)
+  IIA,   // 2: (-r, -r), (+r, -r): both below
+  IIB,   // 2: (+r, +r), (-r, -r): upper-right / lower-left diagonal
+  IIC,   // 2: (-r, +r), (+r, +r): both above
+  IID,   // 2: (-r, +r), (+r, -r): upper-left / lower-right diagonal
+  IIIA,  // 3: (-r, -r), (+r, -r), (+r, +r): IIA plus IA's point (our reading; 2D only)
 };
 
 struct StressPointLayoutOptions {
@@ -85,6 +86,8 @@ inline int stress_points_per_node(OutsideConfiguration config) {
     case OutsideConfiguration::IIC:
     case OutsideConfiguration::IID:
       return 2;
+    case OutsideConfiguration::IIIA:
+      return 3;
   }
   throw std::invalid_argument("unknown outside stress-point configuration");
 }
@@ -119,6 +122,8 @@ inline std::string to_string(OutsideConfiguration config) {
       return "IIC";
     case OutsideConfiguration::IID:
       return "IID";
+    case OutsideConfiguration::IIIA:
+      return "IIIA";
   }
   throw std::invalid_argument("unknown outside stress-point configuration");
 }
@@ -132,13 +137,14 @@ inline InsideConfiguration parse_inside_configuration(const std::string& name) {
                               "' (allowed: SP1, SP2, SP3, SP2Reflected, SP4)");
 }
 
-/// "IA", "IB", "IIA", "IIB", "IIC", "IID" (exact spelling).
+/// "IA", "IB", "IIA", "IIB", "IIC", "IID", "IIIA" (exact spelling).
 inline OutsideConfiguration parse_outside_configuration(const std::string& name) {
-  for (auto c : {OutsideConfiguration::IA, OutsideConfiguration::IB, OutsideConfiguration::IIA,
-                 OutsideConfiguration::IIB, OutsideConfiguration::IIC, OutsideConfiguration::IID})
+  for (auto c :
+       {OutsideConfiguration::IA, OutsideConfiguration::IB, OutsideConfiguration::IIA, OutsideConfiguration::IIB,
+        OutsideConfiguration::IIC, OutsideConfiguration::IID, OutsideConfiguration::IIIA})
     if (name == to_string(c)) return c;
   throw std::invalid_argument("unknown outside stress-point configuration '" + name +
-                              "' (allowed: IA, IB, IIA, IIB, IIC, IID)");
+                              "' (allowed: IA, IB, IIA, IIB, IIC, IID, IIIA)");
 }
 
 /// Offsets of the stress-points of one quad from its bottom-left node, in units of dx, in the
@@ -207,9 +213,14 @@ std::vector<Vec<Dim>> inside_stress_point_offsets(InsideConfiguration config) {
 /// positioned" (L2115); which is which is not stated. Chosen here: IA = (+r, +r), the single
 /// stress-point drawn with positive r_x, r_y in Figure 4.8a (L1634) and the upper-right point that
 /// IIB shares; IB = (-r, +r), its mirror image, so that the two differ only in the side of the node.
+/// IIIA: the text says only "three stress-points per node" (L2162) and Figure 6.1 is an image.
+/// Chosen here: three of the four (+-r, +-r) corners of Eq. (4.138), the rule every other outside
+/// configuration follows (Figure 4.8's four-per-node layout is all four corners), namely IIA's two
+/// points below the node plus IA's upper-right one, (-r, -r), (+r, -r), (+r, +r).
 ///
 /// 1D: the offsets are the x components, so IA = +r, IB = -r and every two-per-node configuration
 /// is the Dyka (1995) bar, one stress-point on either side of each node at -r and +r (L979, L1555).
+/// IIIA would put two stress-points on the same spot in 1D and throws.
 template <int Dim>
 std::vector<Vec<Dim>> outside_stress_point_signs(OutsideConfiguration config) {
   static_assert(Dim >= 1 && Dim <= 3, "Dim must be 1, 2 or 3");
@@ -223,6 +234,10 @@ std::vector<Vec<Dim>> outside_stress_point_signs(OutsideConfiguration config) {
         break;
       case OutsideConfiguration::IB:
         out = {Vec<1>{{-1}}};
+        break;
+      case OutsideConfiguration::IIIA:
+        detail::throw_stress_point_layout_undefined("outside stress-point configuration IIIA",
+                                                    "1D (allowed: IA, IB, IIA, IIB, IIC, IID)");
         break;
       default:
         out = {Vec<1>{{-1}}, Vec<1>{{1}}};
@@ -247,6 +262,9 @@ std::vector<Vec<Dim>> outside_stress_point_signs(OutsideConfiguration config) {
         break;
       case OutsideConfiguration::IID:
         out = {Vec<2>{{-1, 1}}, Vec<2>{{1, -1}}};
+        break;
+      case OutsideConfiguration::IIIA:
+        out = {Vec<2>{{-1, -1}}, Vec<2>{{1, -1}}, Vec<2>{{1, 1}}};
         break;
     }
   }

@@ -131,7 +131,8 @@ enum class StressPointMotionRule { Fixed, FollowNode, InterpolatedVelocity, Conc
 struct StressPointConfig {
   bool given = false;  // a [stress_points] table was present
   /// Inside: stress-points in the quads between nodes (SP1, SP2, SP3, SP2_reflected, SP4; needs
-  /// node-centred blocks). Outside: each node owns its stress-points (IA, IB, IIA, IIB, IIC, IID).
+  /// node-centred blocks). Outside: each node owns its stress-points (IA, IB, IIA, IIB, IIC, IID,
+  /// IIIA).
   StressPointApproach approach = StressPointApproach::Inside;
   std::string configuration = "SP2";
   double offset = 1.0 / 3.0;  // outside: r = offset * dx, Eq. (4.138), 0 < offset <= 1/2
@@ -155,6 +156,10 @@ struct StressPointConfig {
   bool boundary_adaptation = true;
   double adaptation_speed = 0.4;  // u_tol [m/s]
   bool isolated_adaptation = true;
+  /// interpolated_velocity / concentration_criterion with method.xsph_epsilon > 0: move the
+  /// stress-points with the nodes' XSPH moves, interpolated (false: Eq. (4.113), own velocity).
+  bool xsph = true;
+  bool xsph_given = false;
 };
 
 struct TimeConfig {

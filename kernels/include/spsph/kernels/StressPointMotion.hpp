@@ -2,7 +2,8 @@
 // Stress-point position updates of Stress-Particle SPH (thesis Section 6.0):
 //   (A) follow-the-node: x_sp = x_owner + d_sp with the constant offset d_sp of the configuration;
 //   (D) interpolated velocity: x_sp += dt (u_sp^n + u_sp^{n+1}) / 2, Eq. (4.113) with the velocity
-//       interpolated from the nodes;
+//       interpolated from the nodes; with XSPH, x_sp += sum_j phi_sj dx_j, the nodes' XSPH moves
+//       (4.115) interpolated, so that stress-points follow the same smoothed velocity as the nodes;
 //   (E) concentration criterion (Section 6.4.1): after (D), the stress-points of a node whose
 //       stress-point concentration C_i = sum_j V_j W_ij (Eq. (6.1)) fell below a fraction of its
 //       initial value go back to their original offsets;
@@ -53,6 +54,17 @@ void advance_with_mean_velocity(const ExecSpace& exec, const VectorField<Dim, Me
       "spsph::advance_stress_points", Kokkos::RangePolicy<ExecSpace>(exec, 0, position.extent(0)),
       KOKKOS_LAMBDA(const int j) {
         for (int d = 0; d < Dim; ++d) position(j, d) += Real(0.5) * dt * (velocity_old(j, d) + velocity_new(j, d));
+      });
+}
+
+/// (D) with XSPH: x += move (the interpolated node moves of this step).
+template <class ExecSpace, int Dim, class MemorySpace>
+void advance_by(const ExecSpace& exec, const VectorField<Dim, MemorySpace>& position,
+                const nondeduced_t<VectorField<Dim, MemorySpace>>& move) {
+  Kokkos::parallel_for(
+      "spsph::advance_stress_points_by", Kokkos::RangePolicy<ExecSpace>(exec, 0, position.extent(0)),
+      KOKKOS_LAMBDA(const int j) {
+        for (int d = 0; d < Dim; ++d) position(j, d) += move(j, d);
       });
 }
 

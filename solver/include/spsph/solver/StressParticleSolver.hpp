@@ -22,8 +22,8 @@
 // Motion (Sections 4.9, 6.0): nodes by Eq. (4.113), x += dt (u^n + u^{n+1}) / 2, or XSPH (4.115);
 // stress-points either follow their node at a fixed offset (outside approach, algorithm (A) of
 // Section 6.0, the Chapter 6 default) or move with their interpolated velocity by Eq. (4.113)
-// (algorithm (D), the inside approach's update). With positions fixed, node displacements are
-// still integrated by Eq. (4.113) for output.
+// (algorithm (D), the inside approach's update; with XSPH, by the nodes' XSPH moves interpolated). With positions
+// fixed, node displacements are still integrated by Eq. (4.113) for output.
 
 #include <spsph/core/NodeSet.hpp>
 #include <spsph/core/StressPointSet.hpp>
@@ -79,6 +79,11 @@ struct StressParticleSettings {
   bool update_positions = false;  // move the nodes (Eq. (4.113), or XSPH with xsph_epsilon > 0)
   Real xsph_epsilon = 0;
   StressPointMotion point_motion = StressPointMotion::Fixed;  // must not be Fixed when nodes move
+  /// InterpolatedVelocity / ConcentrationCriterion with xsph_epsilon > 0: the stress-points move
+  /// with the XSPH velocity of the nodes, interpolated (the thesis updates "the node and
+  /// stress-point positions via the XSPH method", Fig. 5.26); false: with their own interpolated
+  /// velocity by Eq. (4.113), whatever the nodes do.
+  bool point_xsph = true;
   Real neighbour_skin = 0.1;  // Verlet skin, fraction of the support radius (moving positions only)
   /// Nodes with no stress-point neighbour get zero velocity (the inside approach's remedy, L1990).
   bool zero_isolated_node_velocity = true;
@@ -319,13 +324,20 @@ class StressParticleSolver {
     const auto motion = settings_.point_motion;
     const bool interpolated =
         motion == StressPointMotion::InterpolatedVelocity || motion == StressPointMotion::ConcentrationCriterion;
-    if (interpolated) {  // u_sp^n and u_sp^{n+1}
-      apply_interpolation_weights(exec_, point_to_nodes_, point_pairs_.phi, u_old_, sp_velocity_old_);
+    const bool xsph_points = interpolated && settings_.point_xsph && settings_.xsph_epsilon > 0;
+    if (interpolated) {  // u_sp^{n+1} (kept for output), and u_sp^n for Eq. (4.113)
+      if (!xsph_points) apply_interpolation_weights(exec_, point_to_nodes_, point_pairs_.phi, u_old_, sp_velocity_old_);
       apply_interpolation_weights(exec_, point_to_nodes_, point_pairs_.phi, nodes_.velocity, points_.velocity);
     }
     update_positions(exec_, node_to_nodes_, nodes_.position, nodes_.velocity, u_old_, nodes_.mass, nodes_.density,
                      kernel_, dt, settings_.xsph_epsilon, true, displacement_, displacement_scratch_);
-    if (interpolated) {
+    if (xsph_points) {
+      // (D) with XSPH: dx_sp = sum_j phi_sj dx_j, the nodes' XSPH moves of this step interpolated
+      // with the weights of the geometry they were computed on. (Without XSPH this equals (4.113)
+      // with the interpolated velocities, the transfer being linear.) sp_velocity_old_ holds the move.
+      apply_interpolation_weights(exec_, point_to_nodes_, point_pairs_.phi, displacement_scratch_, sp_velocity_old_);
+      advance_by(exec_, points_.position, sp_velocity_old_);
+    } else if (interpolated) {
       advance_with_mean_velocity(exec_, points_.position, sp_velocity_old_, points_.velocity, dt);
     } else {
       if (motion == StressPointMotion::VelocityVector) {
