@@ -14,6 +14,7 @@
 #include <spsph/kernels/StressPointMotion.hpp>
 #include <spsph/solver/StressParticleSolver.hpp>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -33,6 +34,46 @@ spsph::LatticeBlock<2> block() {
   return b;
 }
 
+using MotionSolver = spsph::StressParticleSolver<2, spsph::LinearElastic, spsph::CubicSplineKernel<2>, Exec>;
+
+/// The block with velocity u(x, y) on its nodes and SP2 (inside) or IIB (outside) stress-points,
+/// plus copies of the initial positions (to_host may alias host-space Views, which move).
+struct MovingBlock {
+  spsph::NodeSet<2, MS> nodes;
+  spsph::StressPointSet<2, MS> points;
+  spsph::VectorField<2, MS>::HostMirror x0, p0;
+};
+
+template <class Velocity>
+MovingBlock moving_block(bool outside, const Velocity& u) {
+  MovingBlock b;
+  b.nodes = spsph::make_lattice_nodes<2, MS>(block());
+  auto v = Kokkos::create_mirror_view(b.nodes.velocity);
+  b.x0 = Kokkos::create_mirror(b.nodes.position);
+  Kokkos::deep_copy(b.x0, b.nodes.position);
+  for (std::size_t i = 0; i < b.nodes.size(); ++i) {
+    const auto ui = u(b.x0(i, 0), b.x0(i, 1));
+    v(i, 0) = ui[0], v(i, 1) = ui[1];
+  }
+  Kokkos::deep_copy(b.nodes.velocity, v);
+  b.points = outside ? spsph::make_outside_stress_points<2, MS>(b.nodes, dx, spsph::OutsideConfiguration::IIB)
+                     : spsph::make_inside_stress_points<2, MS>(block(), spsph::InsideConfiguration::SP2);
+  b.p0 = Kokkos::create_mirror(b.points.position);
+  Kokkos::deep_copy(b.p0, b.points.position);
+  return b;
+}
+
+/// A soft elastic soil (E = 1 MPa), h = 1.2 dx, moving nodes.
+MotionSolver moving_solver(const MovingBlock& b, spsph::StressParticleSettings<2> settings) {
+  spsph::LinearElastic soil;
+  soil.young_modulus = 1e6;
+  soil.poisson_ratio = 0.3;
+  settings.smoothing_length = 1.2 * dx;
+  settings.update_positions = true;
+  return MotionSolver(b.nodes, b.points, soil, spsph::CubicSplineKernel<2>(settings.smoothing_length), settings,
+                      spsph::NodeConstraints<2, MS>());
+}
+
 struct Translation {
   double node_error = 0, point_error = 0, max_stress = 0;
   long builds = 0;
@@ -40,31 +81,15 @@ struct Translation {
 
 Translation translate(bool outside, spsph::StressPointMotion motion, spsph::InterpolationMethod method,
                       Real xsph_epsilon = 0) {
-  auto nodes = spsph::make_lattice_nodes<2, MS>(block());
-  auto v = Kokkos::create_mirror_view(nodes.velocity);
-  for (std::size_t i = 0; i < nodes.size(); ++i) v(i, 0) = u_x, v(i, 1) = u_y;
-  Kokkos::deep_copy(nodes.velocity, v);
-  auto points = outside ? spsph::make_outside_stress_points<2, MS>(nodes, dx, spsph::OutsideConfiguration::IIB)
-                        : spsph::make_inside_stress_points<2, MS>(block(), spsph::InsideConfiguration::SP2);
-  // Copies (to_host may alias host-space Views, which move with the particles).
-  const auto x0 = Kokkos::create_mirror(nodes.position);
-  const auto p0 = Kokkos::create_mirror(points.position);
-  Kokkos::deep_copy(x0, nodes.position);
-  Kokkos::deep_copy(p0, points.position);
-  spsph::LinearElastic soil;
-  soil.young_modulus = 1e6;
-  soil.poisson_ratio = 0.3;
+  const auto b = moving_block(outside, [](double, double) { return std::array<double, 2>{u_x, u_y}; });
+  const auto &x0 = b.x0, &p0 = b.p0;
   spsph::StressParticleSettings<2> settings;
-  settings.smoothing_length = 1.2 * dx;
   settings.dt = 0.01;  // moves 0.36 dx per step: a rebuild every few steps (skin 0.1 x 2.4 dx)
-  settings.update_positions = true;
   settings.point_motion = motion;
   settings.interpolation = method;
   settings.xsph_epsilon = xsph_epsilon;
   settings.cspm_velocity_gradient = settings.cspm_divergence = true;
-  spsph::StressParticleSolver<2, spsph::LinearElastic, spsph::CubicSplineKernel<2>, Exec> solver(
-      nodes, points, soil, spsph::CubicSplineKernel<2>(settings.smoothing_length), settings,
-      spsph::NodeConstraints<2, MS>());
+  auto solver = moving_solver(b, settings);
   for (int s = 0; s < 40; ++s) solver.step();
   const double t = solver.time();
   Translation r;
@@ -126,33 +151,18 @@ struct XsphStep {
 // nodes' actual moves dx_j = x_j^1 - x_j^0, interpolated to each stress-point with the Shepard
 // weights phi_sj = V_j W_sj / sum_k V_k W_sk of the geometry before the step.
 XsphStep xsph_step(bool outside, bool point_xsph) {
-  auto nodes = spsph::make_lattice_nodes<2, MS>(block());
-  auto v = Kokkos::create_mirror_view(nodes.velocity);
-  const auto xh = spsph::test::to_host(nodes.position);
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
-    v(i, 0) = 0.2 * std::sin(3.0 * xh(i, 1)) + 0.05 * std::cos(7.0 * xh(i, 0));
-    v(i, 1) = 0.1 * std::cos(2.0 * xh(i, 0)) * std::sin(5.0 * xh(i, 1));
-  }
-  Kokkos::deep_copy(nodes.velocity, v);
-  auto points = outside ? spsph::make_outside_stress_points<2, MS>(nodes, dx, spsph::OutsideConfiguration::IIB)
-                        : spsph::make_inside_stress_points<2, MS>(block(), spsph::InsideConfiguration::SP2);
-  const auto x0 = Kokkos::create_mirror(nodes.position);
-  const auto p0 = Kokkos::create_mirror(points.position);
-  Kokkos::deep_copy(x0, nodes.position);
-  Kokkos::deep_copy(p0, points.position);
-  spsph::LinearElastic soil;
-  soil.young_modulus = 1e6;
-  soil.poisson_ratio = 0.3;
+  const auto b = moving_block(outside, [](double x, double y) {
+    return std::array<double, 2>{0.2 * std::sin(3.0 * y) + 0.05 * std::cos(7.0 * x),
+                                 0.1 * std::cos(2.0 * x) * std::sin(5.0 * y)};
+  });
+  const auto &x0 = b.x0, &p0 = b.p0;
   spsph::StressParticleSettings<2> settings;
-  settings.smoothing_length = 1.2 * dx;
   settings.dt = 2e-3;
-  settings.update_positions = true;
   settings.point_motion = spsph::StressPointMotion::InterpolatedVelocity;
   settings.xsph_epsilon = 0.5;
   settings.point_xsph = point_xsph;
-  const spsph::CubicSplineKernel<2> kernel(settings.smoothing_length);
-  spsph::StressParticleSolver<2, spsph::LinearElastic, spsph::CubicSplineKernel<2>, Exec> solver(
-      nodes, points, soil, kernel, settings, spsph::NodeConstraints<2, MS>());
+  auto solver = moving_solver(b, settings);
+  const spsph::CubicSplineKernel<2> kernel(1.2 * dx);
   solver.step();
   const auto x1 = spsph::test::to_host(solver.nodes().position);
   const auto p1 = spsph::test::to_host(solver.stress_points().position);

@@ -62,14 +62,14 @@ void integrate_displacement(const ExecSpace& exec, const VectorField<Dim, Memory
       });
 }
 
-/// Adds a position correction (e.g. a particle-shifting vector) to the displacement.
+/// target += increment: a position correction (a particle-shifting vector) added to the
+/// displacement, or a move (the interpolated node moves of XSPH stress-points) added to positions.
 template <class ExecSpace, int Dim, class MemorySpace>
-void add_shift_to_displacement(const ExecSpace& exec, const VectorField<Dim, MemorySpace>& shift,
-                               const nondeduced_t<VectorField<Dim, MemorySpace>>& displacement) {
+void add_vector_field(const ExecSpace& exec, const VectorField<Dim, MemorySpace>& increment,
+                      const nondeduced_t<VectorField<Dim, MemorySpace>>& target) {
   Kokkos::parallel_for(
-      "spsph::add_shift_to_displacement", Kokkos::RangePolicy<ExecSpace>(exec, 0, displacement.extent(0)),
-      KOKKOS_LAMBDA(const int i) {
-        for (int d = 0; d < Dim; ++d) displacement(i, d) += shift(i, d);
+      "spsph::add_vector_field", Kokkos::RangePolicy<ExecSpace>(exec, 0, target.extent(0)), KOKKOS_LAMBDA(const int i) {
+        for (int d = 0; d < Dim; ++d) target(i, d) += increment(i, d);
       });
 }
 

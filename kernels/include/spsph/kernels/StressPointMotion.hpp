@@ -57,17 +57,6 @@ void advance_with_mean_velocity(const ExecSpace& exec, const VectorField<Dim, Me
       });
 }
 
-/// (D) with XSPH: x += move (the interpolated node moves of this step).
-template <class ExecSpace, int Dim, class MemorySpace>
-void advance_by(const ExecSpace& exec, const VectorField<Dim, MemorySpace>& position,
-                const nondeduced_t<VectorField<Dim, MemorySpace>>& move) {
-  Kokkos::parallel_for(
-      "spsph::advance_stress_points_by", Kokkos::RangePolicy<ExecSpace>(exec, 0, position.extent(0)),
-      KOKKOS_LAMBDA(const int j) {
-        for (int d = 0; d < Dim; ++d) position(j, d) += move(j, d);
-      });
-}
-
 /// (E), Eq. (6.1): C_i = sum_j (m_j / rho_j) W_ij over node i's stress-point neighbours.
 template <class ExecSpace, int Dim, class MemorySpace, class Kernel>
 void stress_point_concentration(const ExecSpace& exec, const NeighbourList<MemorySpace>& to_points,

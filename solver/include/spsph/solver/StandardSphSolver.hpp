@@ -211,7 +211,7 @@ class StandardSphSolver {
                                                              dummies, kernel_, surface_, lambda_, normal_));
       shift_particles(exec_, list_, nodes_.position, nodes_.velocity, stress_, nodes_.mass, nodes_.density, dummies,
                       surface_, normal_, kernel_, dt, settings_.shifting, shift_scratch_, plastic_strain_);
-      add_shift_to_displacement(exec_, shift_scratch_.shift, displacement_);
+      add_vector_field(exec_, shift_scratch_.shift, displacement_);
       refresh_neighbours(false);
     } else {
       (void)dt;

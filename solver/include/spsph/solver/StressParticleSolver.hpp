@@ -336,7 +336,7 @@ class StressParticleSolver {
       // with the weights of the geometry they were computed on. (Without XSPH this equals (4.113)
       // with the interpolated velocities, the transfer being linear.) sp_velocity_old_ holds the move.
       apply_interpolation_weights(exec_, point_to_nodes_, point_pairs_.phi, displacement_scratch_, sp_velocity_old_);
-      advance_by(exec_, points_.position, sp_velocity_old_);
+      add_vector_field(exec_, sp_velocity_old_, points_.position);
     } else if (interpolated) {
       advance_with_mean_velocity(exec_, points_.position, sp_velocity_old_, points_.velocity, dt);
     } else {
