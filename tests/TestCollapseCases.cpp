@@ -103,6 +103,21 @@ TEST(NonCohesiveCollapse, StandardAndOutsideApproachFreeSurfacesMatch) {
   for (const auto* s : {&standard, &follow, &vector}) EXPECT_NEAR(metric(*s, "stop_time"), 2.0, 0.3);
 }
 
+// Thesis Section 6.2 (Fig. 6.4h): with two or three stress-points per node the outside approach
+// "exhibit[s] the same behaviour as for Standard SPH". IIIA's geometry is our reading (three of the
+// (+-r, +-r) corners, StressPointLayout.hpp). Measured (coarse): free surface 0.050 m RMS from
+// Standard SPH's (IIB: 0.05), run-out 3.50 m, at rest at 2.09 s.
+TEST(NonCohesiveCollapse, ThreeStressPointsPerNodeFollowStandardSph) {
+  const auto standard = run_bundled("collapse_noncohesive_coarse", {}, "noncohesive_std3").result.summary;
+  const auto iiia =
+      run_bundled("collapse_noncohesive_coarse_sp", {"stress_points.configuration=\"IIIA\""}, "noncohesive_iiia")
+          .result.summary;
+  EXPECT_EQ(iiia.n_stress_points, 3u * 50 * 25);
+  EXPECT_LT(surface_difference(standard, iiia, dx), SURFACE_TOL);
+  EXPECT_NEAR(metric(iiia, "runout"), RUNOUT_NONCOHESIVE, RUNOUT_NONCOHESIVE_TOL);
+  EXPECT_NEAR(metric(iiia, "stop_time"), 2.0, 0.3);
+}
+
 TEST(NonCohesiveCollapse, InsideApproachDegradesAtTheFront) {
   const auto standard = run_bundled("collapse_noncohesive_coarse", {}, "noncohesive_std2").result.summary;
   const auto inside = run_bundled("collapse_noncohesive_coarse_inside", {}, "noncohesive_inside").result.summary;

@@ -85,19 +85,22 @@ struct DruckerPrager {
     return elastic.uniaxial_stress_rate(strain_rate_xx);
   }
 
-  /// alpha_phi of Eq. (3.26).
-  KOKKOS_INLINE_FUNCTION Real alpha_phi() const {
+  /// alpha_phi and k_c [Pa] of Eq. (3.26), from one tan(phi) (the stage loops call this per
+  /// stress-point and per stage).
+  struct Cone {
+    Real alpha_phi, k_c;
+  };
+  KOKKOS_INLINE_FUNCTION Cone cone() const {
     const Real t = material_detail::tan(friction_angle);
-    return t / math::sqrt(9 + 12 * t * t);
+    const Real root = math::sqrt(9 + 12 * t * t);
+    return {t / root, 3 * cohesion / root};
   }
-  /// k_c of Eq. (3.26) [Pa].
-  KOKKOS_INLINE_FUNCTION Real k_c() const {
-    const Real t = material_detail::tan(friction_angle);
-    return 3 * cohesion / math::sqrt(9 + 12 * t * t);
-  }
+  KOKKOS_INLINE_FUNCTION Real alpha_phi() const { return cone().alpha_phi; }
+  KOKKOS_INLINE_FUNCTION Real k_c() const { return cone().k_c; }
   /// f of Eq. (3.25) [Pa]; f <= 0 is admissible.
   KOKKOS_INLINE_FUNCTION Real yield_function(const SymTensor& stress) const {
-    return math::sqrt(stress.j2()) + alpha_phi() * stress.trace() - k_c();
+    const Cone c = cone();
+    return math::sqrt(stress.j2()) + c.alpha_phi * stress.trace() - c.k_c;
   }
 
   /// Eqs. (3.35)-(3.36). The plastic term acts only on the yield surface (f >= -tolerance, which
@@ -113,8 +116,8 @@ struct DruckerPrager {
     plastic_strain_rate = 0;
     SymTensor rate = elastic.elastic_stress_rate(strain_rate);
 
-    const Real a = alpha_phi();
-    const Real kc = k_c();
+    const Cone c = cone();
+    const Real a = c.alpha_phi, kc = c.k_c;
     const SymTensor s = stress.deviator();
     const Real sqrt_j2 = math::sqrt(Real(0.5) * s.contract(s));
     const Real i1 = stress.trace();
@@ -152,8 +155,8 @@ struct DruckerPrager {
   /// I1 = k_c / alpha_phi; the deviator is unchanged. sigma_zz is shifted too (erratum, see top).
   /// With phi = 0 the cone has no apex and nothing happens.
   KOKKOS_INLINE_FUNCTION SymTensor tension_cracking(const SymTensor& stress) const {
-    const Real a = alpha_phi();
-    const Real kc = k_c();
+    const Cone c = cone();
+    const Real a = c.alpha_phi, kc = c.k_c;
     const Real i1 = stress.trace();
     if (!(a > 0) || !(-a * i1 + kc < 0)) return stress;
     const Real shift = (i1 - kc / a) / 3;
@@ -168,7 +171,8 @@ struct DruckerPrager {
   /// r_sigma = (-alpha_phi I1 + k_c) / sqrt(J2), which puts the stress on f = 0 at the same I1. r is
   /// clamped at 0 so that a stress a rounding error beyond the apex goes to the apex.
   KOKKOS_INLINE_FUNCTION SymTensor scale_back(const SymTensor& stress) const {
-    const Real radius = -alpha_phi() * stress.trace() + k_c();  // sqrt(J2) allowed at this I1
+    const Cone c = cone();
+    const Real radius = -c.alpha_phi * stress.trace() + c.k_c;  // sqrt(J2) allowed at this I1
     const SymTensor s = stress.deviator();
     const Real sqrt_j2 = math::sqrt(Real(0.5) * s.contract(s));
     if (!(radius < sqrt_j2) || !(sqrt_j2 > 0)) return stress;  // inside, or no deviator to scale
