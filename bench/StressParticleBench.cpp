@@ -1,13 +1,17 @@
 // Whole Stress-Particle SPH steps (4 RK4 stages: node <-> stress-point Shepard transfer, node
 // constraints, stress return, stress divergence on the nodes with AV, velocity gradient and
 // Drucker-Prager stress rate on the stress-points, stage updates) next to Standard SPH steps on the
-// same blocks, both with positions held fixed (the Stress-Particle solver does not move particles
-// yet). Same set-up as BM_StandardSphStep: 2D Drucker-Prager block under gravity on a lattice of
-// 1e4, 1e5, 1e6 nodes (nearest square), dx = 0.01, rho_0 = 2000, reordered by cell, h = 1.2 dx,
-// dt at Courant number 0.2, AV alpha = 0.1.
+// same blocks, with positions held fixed (BM_StressParticleStep) and moving
+// (BM_StressParticleStepMoving, against BM_StandardSphStep of StepBench.cpp). Same set-up as
+// BM_StandardSphStep: 2D Drucker-Prager block under gravity on a lattice of 1e4, 1e5, 1e6 nodes
+// (nearest square), dx = 0.01, rho_0 = 2000, reordered by cell, h = 1.2 dx, dt at Courant number
+// 0.2, AV alpha = 0.1.
 //
 // Configurations (Section 4.8.4): inside SP1, SP2, SP3 (1, 2, 3 stress-points per virtual quad)
-// and outside IIB (2 per node at (+r, +r), (-r, -r), r = dx/3), all with the Shepard transfer.
+// and outside IIB (2 per node at (+r, +r), (-r, -r), r = dx/3) and IIIA (3 per node), all with the
+// Shepard transfer. Moving: nodes by Eq. (4.113), inside stress-points with their interpolated
+// velocity, outside ones following their node with the isolated-node adaptation (C), as the case
+// driver sets them up; every step then refreshes weights, gradients and the AV pair cache.
 // Counters: nodes, stress_points, pairs (node->stress-point + stress-point->node + node->node list
 // entries the solver holds), node_steps_per_s. The cost ratio to Standard SPH is
 // time(BM_StressParticleStep) / time(BM_StandardSphStepFixedPositions) at the same node count; the
@@ -36,7 +40,9 @@ constexpr double kDx = 0.01;
 constexpr double kDensity = 2000;
 
 /// Stress-point configurations benchmarked; the value is the benchmark's first argument.
-enum Configuration : std::int64_t { kSP1 = 0, kSP2 = 1, kSP3 = 2, kIIB = 3 };
+enum Configuration : std::int64_t { kSP1 = 0, kSP2 = 1, kSP3 = 2, kIIB = 3, kIIIA = 4 };
+
+bool is_outside(std::int64_t config) { return config == kIIB || config == kIIIA; }
 
 const char* configuration_label(std::int64_t config) {
   switch (config) {
@@ -48,6 +54,8 @@ const char* configuration_label(std::int64_t config) {
       return "SP3";
     case kIIB:
       return "IIB";
+    case kIIIA:
+      return "IIIA";
   }
   return "?";
 }
@@ -83,7 +91,9 @@ spsph::DruckerPrager make_soil() {
 /// are numbered after their owners, which already are in cell order.
 spsph::StressPointSet<D, MS> make_stress_points(std::int64_t config, const spsph::LatticeBlock<D>& block,
                                                 const spsph::NodeSet<D, MS>& nodes) {
-  if (config == kIIB) return spsph::make_outside_stress_points<D, MS>(nodes, kDx, spsph::OutsideConfiguration::IIB);
+  if (is_outside(config))
+    return spsph::make_outside_stress_points<D, MS>(
+        nodes, kDx, config == kIIB ? spsph::OutsideConfiguration::IIB : spsph::OutsideConfiguration::IIIA);
   const auto inside = config == kSP1   ? spsph::InsideConfiguration::SP1
                       : config == kSP2 ? spsph::InsideConfiguration::SP2
                                        : spsph::InsideConfiguration::SP3;
@@ -107,7 +117,8 @@ double stress_particle_pairs(const spsph::NodeSet<D, MS>& nodes, const spsph::St
   return 2.0 * static_cast<double>(node_to_points.num_pairs()) + static_cast<double>(node_to_nodes.num_pairs());
 }
 
-void BM_StressParticleStep(benchmark::State& state) {
+/// One Stress-Particle step per iteration on the block, positions fixed or moving.
+void run_stress_particle_steps(benchmark::State& state, bool moving) {
   const std::int64_t config = state.range(0);
   const auto block = make_block(state.range(1));
   auto nodes = make_nodes(block);
@@ -120,6 +131,12 @@ void BM_StressParticleStep(benchmark::State& state) {
   settings.gravity[1] = -9.81;
   settings.av_alpha = 0.1;
   // transfer: the default, Shepard (SPH-CSPM) interpolation between nodes and stress-points.
+  if (moving) {
+    settings.update_positions = true;
+    settings.point_motion =
+        is_outside(config) ? spsph::StressPointMotion::FollowNode : spsph::StressPointMotion::InterpolatedVelocity;
+    settings.adaptation.isolated = is_outside(config);
+  }
   const spsph::CubicSplineKernel<D> kernel(settings.smoothing_length);
   const double pairs = stress_particle_pairs(nodes, points, kernel.support_radius());
   spsph::StressParticleSolver<D, spsph::DruckerPrager, spsph::CubicSplineKernel<D>, Exec> solver(
@@ -133,6 +150,9 @@ void BM_StressParticleStep(benchmark::State& state) {
   state.counters["node_steps_per_s"] =
       benchmark::Counter(static_cast<double>(nodes.size()), benchmark::Counter::kIsIterationInvariantRate);
 }
+
+void BM_StressParticleStep(benchmark::State& state) { run_stress_particle_steps(state, false); }
+void BM_StressParticleStepMoving(benchmark::State& state) { run_stress_particle_steps(state, true); }
 
 /// BM_StandardSphStep with positions held fixed (no position update, no neighbour rebuild): the
 /// reference for the Stress-Particle cost ratio.
@@ -157,7 +177,7 @@ void BM_StandardSphStepFixedPositions(benchmark::State& state) {
 }
 
 void stress_particle_args(benchmark::internal::Benchmark* b) {
-  for (std::int64_t config : {kSP1, kSP2, kSP3, kIIB})
+  for (std::int64_t config : {kSP1, kSP2, kSP3, kIIB, kIIIA})
     for (std::int64_t n : {10000, 100000, 1000000}) b->Args({config, n});
 }
 
@@ -168,6 +188,11 @@ BENCHMARK(BM_StandardSphStepFixedPositions)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_StressParticleStep)
+    ->ArgNames({"config", "nodes"})
+    ->Apply(stress_particle_args)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_StressParticleStepMoving)
     ->ArgNames({"config", "nodes"})
     ->Apply(stress_particle_args)
     ->Unit(benchmark::kMillisecond)

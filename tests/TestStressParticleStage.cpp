@@ -453,4 +453,49 @@ TYPED_TEST(StressParticleStageTest, PairCacheHoldsRawAndCorrectedGradients) {
   std::cout << "[ info     ] corrected pair gradients vs host evaluation: " << worst << "\n";
 }
 
+// The per-step refresh fuses the weights and the gradients into one pass for Shepard and Average
+// (MLS keeps two): it must give exactly what the two separate kernels give, on both lists, with
+// and without a CSPM correction.
+TYPED_TEST(StressParticleStageTest, FusedRefreshEqualsWeightsThenGradientsBitwise) {
+  using T = TestFixture;
+  using Ex = typename T::Exec;
+  using Space = typename T::MS;
+  constexpr int Dim = T::D;
+  const typename T::Kernel kernel(T::h);
+  const auto same = [](const auto& a, const auto& b, std::size_t n, const char* what) {
+    const auto ha = spsph::test::to_host(a);
+    const auto hb = spsph::test::to_host(b);
+    int differing = 0;
+    for (std::size_t k = 0; k < n; ++k)
+      for (std::size_t d = 0; d < ha.extent(1); ++d) differing += ha(k, d) == hb(k, d) ? 0 : 1;
+    EXPECT_EQ(differing, 0) << what;
+  };
+  for (const bool inside : {true, false}) {
+    const auto s = T::make_setup(inside);
+    for (const auto method :
+         {spsph::InterpolationMethod::Shepard, spsph::InterpolationMethod::Average, spsph::InterpolationMethod::Mls})
+      for (const bool cspm : {false, true}) {
+        const auto correction = cspm ? s.node_cspm : spsph::TensorField<Dim, Space>();
+        const auto phi =
+            spsph::compute_interpolation_weights(Ex(), method, s.node_to_points, s.nodes.position, s.points.position,
+                                                 s.points.mass, s.points.density, kernel);
+        const auto separate = spsph::make_transfer_pair_cache(Ex(), s.node_to_points, s.nodes.position,
+                                                              s.points.position, kernel, phi, correction);
+        spsph::InterpolationWeights<Space> fused_phi;
+        spsph::TransferPairCache<Dim, Space> fused;
+        spsph::refresh_transfer_pairs(Ex(), method, s.node_to_points, s.nodes.position, s.points.position,
+                                      s.points.mass, s.points.density, kernel, correction, fused_phi, fused);
+        const std::size_t n = s.node_to_points.num_pairs();
+        ASSERT_GE(fused_phi.extent(0), n);
+        EXPECT_EQ(fused.phi.data(), fused_phi.data());
+        const Kokkos::View<const Real**, Kokkos::LayoutLeft, Space> p1(phi.data(), n, 1), p2(fused_phi.data(), n, 1);
+        const std::string label =
+            std::string(spsph::to_string(method)) + (cspm ? " cspm" : "") + (inside ? " inside" : " outside");
+        same(p1, p2, n, (label + ": phi").c_str());
+        same(separate.grad_w, fused.grad_w, n, (label + ": grad_w").c_str());
+        same(separate.grad_w_cspm, fused.grad_w_cspm, n, (label + ": grad_w_cspm").c_str());
+      }
+  }
+}
+
 }  // namespace

@@ -40,6 +40,22 @@ struct TransferPairCache {
   Kokkos::View<Real* [Dim], Kokkos::LayoutRight, MemorySpace> grad_w_cspm;  // corrected (= raw without CSPM)
 };
 
+namespace detail {
+/// Sizes the gradient storage of `cache` for `pairs` (reallocated only when too small); without
+/// CSPM the corrected gradients alias the raw ones.
+template <int Dim, class MemorySpace>
+void reserve_transfer_pair_cache(TransferPairCache<Dim, MemorySpace>& cache, std::size_t pairs, bool cspm) {
+  using GradView = decltype(cache.grad_w);
+  if (cache.grad_w.extent(0) < pairs)
+    cache.grad_w = GradView(Kokkos::view_alloc("spsph::transfer_pairs.grad_w", Kokkos::WithoutInitializing), pairs);
+  if (!cspm)
+    cache.grad_w_cspm = cache.grad_w;
+  else if (cache.grad_w_cspm.extent(0) < pairs || cache.grad_w_cspm.data() == cache.grad_w.data())
+    cache.grad_w_cspm =
+        GradView(Kokkos::view_alloc("spsph::transfer_pairs.grad_w_cspm", Kokkos::WithoutInitializing), pairs);
+}
+}  // namespace detail
+
 /// Fills `cache` for `list` (storage reallocated only when too small); `phi` is stored as given.
 template <class ExecSpace, int Dim, class MemorySpace, class Kernel>
 void update_transfer_pair_cache(const ExecSpace& exec, const NeighbourList<MemorySpace>& list,
@@ -48,17 +64,9 @@ void update_transfer_pair_cache(const ExecSpace& exec, const NeighbourList<Memor
                                 const Kernel& kernel, const InterpolationWeights<MemorySpace>& phi,
                                 const nondeduced_t<TensorField<Dim, MemorySpace>>& cspm_correction,
                                 TransferPairCache<Dim, MemorySpace>& cache) {
-  using GradView = decltype(cache.grad_w);
   const bool cspm = cspm_correction.extent(0) != 0;
   cache.phi = phi;
-  if (cache.grad_w.extent(0) < list.num_pairs())
-    cache.grad_w =
-        GradView(Kokkos::view_alloc("spsph::transfer_pairs.grad_w", Kokkos::WithoutInitializing), list.num_pairs());
-  if (!cspm)
-    cache.grad_w_cspm = cache.grad_w;
-  else if (cache.grad_w_cspm.extent(0) < list.num_pairs() || cache.grad_w_cspm.data() == cache.grad_w.data())
-    cache.grad_w_cspm = GradView(Kokkos::view_alloc("spsph::transfer_pairs.grad_w_cspm", Kokkos::WithoutInitializing),
-                                 list.num_pairs());
+  detail::reserve_transfer_pair_cache(cache, list.num_pairs(), cspm);
   const auto raw = cache.grad_w, corrected = cache.grad_w_cspm;
   Kokkos::parallel_for(
       "spsph::transfer_pair_cache", Kokkos::RangePolicy<ExecSpace>(exec, 0, list.num_targets()),
@@ -72,6 +80,55 @@ void update_transfer_pair_cache(const ExecSpace& exec, const NeighbourList<Memor
             if (cspm) corrected(k, d) = dwc[d];
           }
         }
+      });
+}
+
+/// The whole per-step refresh of one transfer list: the weights of `method` into `phi` and the
+/// kernel gradients into `cache`. For Shepard and Average it is one pass over the pairs (one
+/// distance, W and grad W per pair), with the same arithmetic as compute_interpolation_weights
+/// followed by update_transfer_pair_cache, so the results are bitwise equal; MLS needs its moment
+/// matrices first and takes those two calls.
+template <class ExecSpace, int Dim, class MemorySpace, class Kernel>
+void refresh_transfer_pairs(const ExecSpace& exec, InterpolationMethod method, const NeighbourList<MemorySpace>& list,
+                            const VectorField<Dim, MemorySpace>& target_position,
+                            const nondeduced_t<VectorField<Dim, MemorySpace>>& source_position,
+                            const nondeduced_t<ScalarField<MemorySpace>>& source_mass,
+                            const nondeduced_t<ScalarField<MemorySpace>>& source_density, const Kernel& kernel,
+                            const nondeduced_t<TensorField<Dim, MemorySpace>>& cspm_correction,
+                            InterpolationWeights<MemorySpace>& phi_out, TransferPairCache<Dim, MemorySpace>& cache) {
+  if (method == InterpolationMethod::Mls) {
+    compute_interpolation_weights(exec, method, list, target_position, source_position, source_mass, source_density,
+                                  kernel, phi_out);
+    update_transfer_pair_cache(exec, list, target_position, source_position, kernel, phi_out, cspm_correction, cache);
+    return;
+  }
+  const bool cspm = cspm_correction.extent(0) != 0;
+  reserve_weights(phi_out, list.num_pairs());
+  cache.phi = phi_out;
+  detail::reserve_transfer_pair_cache(cache, list.num_pairs(), cspm);
+  const auto phi = phi_out;
+  const auto raw = cache.grad_w, corrected = cache.grad_w_cspm;
+  const bool shepard = method == InterpolationMethod::Shepard;
+  Kokkos::parallel_for(
+      "spsph::refresh_transfer_pairs", Kokkos::RangePolicy<ExecSpace>(exec, 0, list.num_targets()),
+      KOKKOS_LAMBDA(const int i) {
+        Real sum = 0;
+        for (int k = list.begin(i); k < list.end(i); ++k) {
+          const int j = list.neighbour(k);
+          const auto pair = pair_geometry<Dim>(target_position, i, source_position, j);
+          const Real w = kernel.value(pair.r);
+          const Real weight = shepard ? source_mass(j) / source_density(j) * w : Real(w > 0 ? 1 : 0);
+          phi(k) = weight;
+          sum += weight;
+          const auto dw = kernel.gradient(pair.xij, pair.r);
+          const auto dwc = corrected_gradient<Dim>(dw, cspm_correction, i);
+          for (int d = 0; d < Dim; ++d) {
+            raw(k, d) = dw[d];
+            if (cspm) corrected(k, d) = dwc[d];
+          }
+        }
+        const Real inv = sum > 0 ? 1 / sum : Real(0);
+        for (int k = list.begin(i); k < list.end(i); ++k) phi(k) *= inv;
       });
 }
 

@@ -292,16 +292,16 @@ class StressParticleSolver {
     if (settings_.transfer == NodeStressPointTransfer::OwnerAverage) {
       compute_owner_weights(exec_, node_to_points_, points_.owner, true, node_phi_);
       compute_owner_weights(exec_, point_to_nodes_, points_.owner, false, point_phi_);
-    } else {
-      compute_interpolation_weights(exec_, settings_.interpolation, node_to_points_, nodes_.position, points_.position,
-                                    points_.mass, points_.density, kernel_, node_phi_);
-      compute_interpolation_weights(exec_, settings_.interpolation, point_to_nodes_, points_.position, nodes_.position,
-                                    nodes_.mass, nodes_.density, kernel_, point_phi_);
+      update_transfer_pair_cache(exec_, node_to_points_, nodes_.position, points_.position, kernel_, node_phi_,
+                                 node_cspm_, node_pairs_);
+      update_transfer_pair_cache(exec_, point_to_nodes_, points_.position, nodes_.position, kernel_, point_phi_,
+                                 point_cspm_, point_pairs_);
+    } else {  // weights and gradients in one pass per list
+      refresh_transfer_pairs(exec_, settings_.interpolation, node_to_points_, nodes_.position, points_.position,
+                             points_.mass, points_.density, kernel_, node_cspm_, node_phi_, node_pairs_);
+      refresh_transfer_pairs(exec_, settings_.interpolation, point_to_nodes_, points_.position, nodes_.position,
+                             nodes_.mass, nodes_.density, kernel_, point_cspm_, point_phi_, point_pairs_);
     }
-    update_transfer_pair_cache(exec_, node_to_points_, nodes_.position, points_.position, kernel_, node_phi_,
-                               node_cspm_, node_pairs_);
-    update_transfer_pair_cache(exec_, point_to_nodes_, points_.position, nodes_.position, kernel_, point_phi_,
-                               point_cspm_, point_pairs_);
     if (settings_.zero_isolated_node_velocity) {
       if (isolated_.extent(0) != n) isolated_ = FlagField<memory_space>("nodes.isolated", n);
       isolated_nodes_ = flag_nodes_without_stress_points(exec_, node_to_points_, node_phi_, isolated_);
