@@ -454,13 +454,22 @@ std::string format_duration(double seconds) {
 
 // ---- the run ------------------------------------------------------------------------------------
 
+/// Stress-points of motion (D)/(E) that take the nodes' XSPH moves (stress_points.xsph).
+bool stress_points_move_with_xsph(const io::CaseConfig& config) {
+  const auto motion = config.stress_points.motion;
+  return config.method.xsph_epsilon > 0 && config.stress_points.xsph &&
+         (motion == io::StressPointMotionRule::InterpolatedVelocity ||
+          motion == io::StressPointMotionRule::ConcentrationCriterion);
+}
+
 std::string method_description(const io::CaseConfig& config) {
   if (config.method.method == io::Method::StandardSph) return "standard_sph";
   const auto& sp = config.stress_points;
   return std::string("stress_particle_sph, ") + io::to_string(sp.approach) + " " + sp.configuration + ", " +
          io::to_string(sp.transfer) + " transfer" +
          (config.method.cspm ? std::string(", CSPM (") + io::to_string(sp.cspm) + ")" : std::string()) +
-         (config.method.update_positions ? std::string(", stress-points ") + io::to_string(sp.motion) : std::string());
+         (config.method.update_positions ? std::string(", stress-points ") + io::to_string(sp.motion) : std::string()) +
+         (stress_points_move_with_xsph(config) ? std::string(" (XSPH)") : std::string());
 }
 
 /// Nearest particle (host positions) to `point`; returns its index and distance.
