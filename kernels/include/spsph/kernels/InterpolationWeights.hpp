@@ -77,6 +77,20 @@ void compute_mls_weights(const ExecSpace& exec, const NeighbourList<MemorySpace>
 
 }  // namespace detail
 
+/// Unnormalised weight of one pair: V_j W_ij (Shepard, Eq. (4.126)) or 1 where W_ij > 0 (Average,
+/// Eq. (4.124)). Shared by compute_interpolation_weights and the fused refresh_transfer_pairs.
+KOKKOS_INLINE_FUNCTION Real unnormalised_weight(bool shepard, Real source_mass, Real source_density, Real w) {
+  return shepard ? source_mass / source_density * w : Real(w > 0 ? 1 : 0);
+}
+
+/// Divides target i's weights by their sum (all zero when the sum is).
+template <class MemorySpace>
+KOKKOS_INLINE_FUNCTION void normalise_weights(const NeighbourList<MemorySpace>& list,
+                                              const InterpolationWeights<MemorySpace>& phi, int i, Real sum) {
+  const Real inv = sum > 0 ? 1 / sum : Real(0);
+  for (int k = list.begin(i); k < list.end(i); ++k) phi(k) *= inv;
+}
+
 /// (Re)allocates `phi` when it cannot hold the list's pairs (moving particles reuse the storage).
 template <class MemorySpace>
 void reserve_weights(InterpolationWeights<MemorySpace>& phi, std::size_t pairs) {
@@ -109,12 +123,10 @@ void compute_interpolation_weights(const ExecSpace& exec, InterpolationMethod me
         for (int k = list.begin(i); k < list.end(i); ++k) {
           const int j = list.neighbour(k);
           const Real w = kernel.value(pair_geometry<Dim>(target_position, i, source_position, j).r);
-          const Real weight = shepard ? source_mass(j) / source_density(j) * w : Real(w > 0 ? 1 : 0);
-          phi(k) = weight;
-          sum += weight;
+          phi(k) = unnormalised_weight(shepard, source_mass(j), source_density(j), w);
+          sum += phi(k);
         }
-        const Real inv = sum > 0 ? 1 / sum : Real(0);
-        for (int k = list.begin(i); k < list.end(i); ++k) phi(k) *= inv;
+        normalise_weights(list, phi, i, sum);
       });
 }
 

@@ -116,10 +116,8 @@ void refresh_transfer_pairs(const ExecSpace& exec, InterpolationMethod method, c
         for (int k = list.begin(i); k < list.end(i); ++k) {
           const int j = list.neighbour(k);
           const auto pair = pair_geometry<Dim>(target_position, i, source_position, j);
-          const Real w = kernel.value(pair.r);
-          const Real weight = shepard ? source_mass(j) / source_density(j) * w : Real(w > 0 ? 1 : 0);
-          phi(k) = weight;
-          sum += weight;
+          phi(k) = unnormalised_weight(shepard, source_mass(j), source_density(j), kernel.value(pair.r));
+          sum += phi(k);
           const auto dw = kernel.gradient(pair.xij, pair.r);
           const auto dwc = corrected_gradient<Dim>(dw, cspm_correction, i);
           for (int d = 0; d < Dim; ++d) {
@@ -127,8 +125,7 @@ void refresh_transfer_pairs(const ExecSpace& exec, InterpolationMethod method, c
             if (cspm) corrected(k, d) = dwc[d];
           }
         }
-        const Real inv = sum > 0 ? 1 / sum : Real(0);
-        for (int k = list.begin(i); k < list.end(i); ++k) phi(k) *= inv;
+        normalise_weights(list, phi, i, sum);
       });
 }
 
