@@ -124,6 +124,22 @@ KOKKOS_INLINE_FUNCTION void accumulate_renormalisation_pair(Real volume, const V
 
 /// Whether point x_j (relative position x_j - x_i = rel) blocks the scan region of a particle with
 /// unit normal n and smoothing length h.
+/// grad C_i += sum over i's dummy neighbours b of V_b grad_i W_ib: the walls' share of the particle
+/// concentration gradient (Eq. (4.93)), used by the free-surface normal and by particle shifting.
+template <int Dim, class List, class Positions, class DummyPositions, class Scalars, class Kernel>
+KOKKOS_INLINE_FUNCTION void accumulate_dummy_concentration_gradient(const List& dummy_list, const Positions& position,
+                                                                    int i, const DummyPositions& dummy_position,
+                                                                    const Scalars& dummy_mass,
+                                                                    const Scalars& dummy_density, const Kernel& kernel,
+                                                                    Vec<Dim>& grad_c) {
+  for (int k = dummy_list.begin(i); k < dummy_list.end(i); ++k) {
+    const int j = dummy_list.neighbour(k);
+    const auto pair = pair_geometry<Dim>(position, i, dummy_position, j);
+    const auto dw = kernel.gradient(pair.xij, pair.r);
+    for (int d = 0; d < Dim; ++d) grad_c[d] += dummy_mass(j) / dummy_density(j) * dw[d];
+  }
+}
+
 template <int Dim>
 KOKKOS_INLINE_FUNCTION bool in_scan_region(const Vec<Dim>& rel, const Vec<Dim>& n, Real h) {
   Real r2 = 0, along = 0;
@@ -238,12 +254,8 @@ std::size_t classify_free_surface(
             }
           }
           if (use_dummies)
-            for (int k = dummy_list.begin(i); k < dummy_list.end(i); ++k) {
-              const int j = dummy_list.neighbour(k);
-              const auto pair = pair_geometry<Dim>(position, i, dummy_position, j);
-              const auto dw = kernel.gradient(pair.xij, pair.r);
-              for (int d = 0; d < Dim; ++d) grad_c[d] += dummy_mass(j) / dummy_density(j) * dw[d];
-            }
+            accumulate_dummy_concentration_gradient<Dim>(dummy_list, position, i, dummy_position, dummy_mass,
+                                                         dummy_density, kernel, grad_c);
           Real norm2 = 0;
           if (invert_small_matrix<Dim>(bm)) {
             for (int b = 0; b < Dim; ++b) {

@@ -151,12 +151,8 @@ Real compute_particle_shift(
           }
         }
         if (use_dummies)
-          for (int k = dummy_list.begin(i); k < dummy_list.end(i); ++k) {
-            const int j = dummy_list.neighbour(k);
-            const auto pair = pair_geometry<Dim>(position, i, dummy_position, j);
-            const auto dw = kernel.gradient(pair.xij, pair.r);
-            for (int c = 0; c < Dim; ++c) grad_c[c] += dummy_mass(j) / dummy_density(j) * dw[c];
-          }
+          accumulate_dummy_concentration_gradient<Dim>(dummy_list, position, i, dummy_position, dummy_mass,
+                                                       dummy_density, kernel, grad_c);
 
         // Shift, Eqs. (4.92)/(4.94), then the cap.
         Real speed2 = 0;
