@@ -81,3 +81,14 @@ add_test(NAME app.render_png
 set_tests_properties(app.render_png PROPERTIES LABELS app)
 add_test(NAME app.render_missing_file_fails COMMAND spsph render ${CMAKE_CURRENT_BINARY_DIR}/no_such.h5)
 set_tests_properties(app.render_missing_file_fails PROPERTIES PASS_REGULAR_EXPRESSION "no such file" LABELS app)
+
+# Golden regression runs (tests/golden/golden_runs.txt): every bundled case and some variants for a
+# fixed number of steps must reproduce the recorded digests bitwise (probes, flow metrics, summary,
+# every dataset of the last frame). Needs h5dump/h5ls (hdf5-tools, installed by ci/bootstrap.sh).
+find_program(SPSPH_H5DUMP h5dump)
+if(SPSPH_H5DUMP AND NOT SPSPH_BACKEND STREQUAL "Cuda")
+  add_test(NAME regression.golden_runs
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/check_golden.sh $<TARGET_FILE:spsph>
+                   ${CMAKE_CURRENT_BINARY_DIR}/golden_runs)
+  set_tests_properties(regression.golden_runs PROPERTIES LABELS regression TIMEOUT 900)
+endif()

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# The golden regression runs of golden_runs.txt: each run's digest (case_digest.sh) must equal
+# tests/data/golden/<id>.digest byte for byte, i.e. the results must be bitwise those recorded.
+# The digests were recorded from the code before the phase redesign (issue 11); OMP_NUM_THREADS is
+# pinned so the run-time reductions (kinetic energy in flow.csv) sum in the recorded order.
+#
+#   check_golden.sh SPSPH WORK_DIR [ID]            check all runs (or one)
+#   check_golden.sh --record SPSPH WORK_DIR [ID]   (re)write the digests: only for an intended change
+set -euo pipefail
+record=0
+if [ "${1:-}" = "--record" ]; then record=1; shift; fi
+spsph=$(realpath "$1") work=$2 only=${3:-}
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+golden=$here/../data/golden
+mkdir -p "$work" "$golden"
+export OMP_NUM_THREADS=2 OMP_PROC_BIND=false OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
+failed=0 checked=0
+while IFS='|' read -r id case steps overrides; do
+  id=$(echo "$id" | xargs) case=$(echo "$case" | xargs) steps=$(echo "$steps" | xargs)
+  [ -z "$id" ] || [ "${id:0:1}" = "#" ] && continue
+  [ -n "$only" ] && [ "$id" != "$only" ] && continue
+  sets=()
+  for o in $overrides; do sets+=(--set "$o"); done
+  digest=$("$here/case_digest.sh" "$spsph" "$work/$id" "$case" "$steps" "${sets[@]}")
+  checked=$((checked + 1))
+  if [ $record = 1 ]; then
+    printf '%s\n' "$digest" > "$golden/$id.digest"
+    echo "recorded $id"
+  elif ! diff <(printf '%s\n' "$digest") "$golden/$id.digest" > "$work/$id.diff"; then
+    echo "DIFFERS: $id (diff in $work/$id.diff)"; head -20 "$work/$id.diff"
+    failed=$((failed + 1))
+  else
+    echo "bitwise equal: $id"
+  fi
+done < "$here/golden_runs.txt"
+[ $checked -gt 0 ] || { echo "no run matched '$only'"; exit 1; }
+echo "$checked runs, $failed differ"
+[ $failed = 0 ]
