@@ -1,12 +1,14 @@
 #pragma once
 // The rigid walls of a run: the dummy nodes behind them (fixed), the wall segments, a cell grid of
-// the dummies, and beta_max. A solver keeps one and refreshes a DummyWallPairs per target set (its
-// nodes; in Stress-Particle SPH also its stress-points) whenever the targets move.
+// the dummies, and beta_max. The simulation keeps one and hands it to every phase, which refreshes a
+// DummyWallPairs per target set (its nodes; in Stress-Particle SPH also its stress-points) whenever
+// the targets move.
 
 #include <spsph/core/DummyNodeSet.hpp>
 #include <spsph/core/WallGeometry.hpp>
 #include <spsph/kernels/CellGrid.hpp>
 #include <spsph/kernels/DummyWallTerms.hpp>
+#include <spsph/kernels/FreeSurface.hpp>
 #include <spsph/kernels/RepulsiveWallForce.hpp>
 
 #include <stdexcept>
@@ -63,12 +65,14 @@ class DummyWalls {
   bool repulsive_force() const { return boundary_.extent(0) > 0; }
   const VectorField<Dim, MemorySpace>& boundary_particles() const { return boundary_; }
 
-  /// A solver's node pairs after the nodes moved: the dummy pairs within the neighbour radius
+  /// A phase's node pairs after the nodes moved: the dummy pairs within the neighbour radius
   /// (support plus the Verlet skin when nodes move; rebuilt when `rebuild`) and the repulsion pairs.
+  /// Without walls nothing happens (the pairs stay inactive).
   template <class ExecSpace, class Kernel>
   void refresh_node_pairs(const ExecSpace& exec, DummyWallPairs<Dim, MemorySpace>& pairs,
                           NeighbourList<MemorySpace>& repulsion, const VectorField<Dim, MemorySpace>& position,
                           const Kernel& kernel, Real radius, bool rebuild) const {
+    if (!active()) return;
     refresh(exec, pairs, position, kernel, radius, rebuild);
     refresh_repulsion(exec, repulsion, position);
   }
@@ -92,6 +96,18 @@ class DummyWalls {
 
   bool active() const { return dummies_.size() > 0; }
   const DummyNodeSet<Dim, MemorySpace>& dummies() const { return dummies_; }
+  /// The dummies as neighbours of the targets of `pairs` (free-surface detection, shifting);
+  /// inactive without walls.
+  DummySources<Dim, MemorySpace> dummy_sources(const DummyWallPairs<Dim, MemorySpace>& pairs) const {
+    DummySources<Dim, MemorySpace> sources;
+    if (active()) {
+      sources.list = pairs.list;
+      sources.position = dummies_.position;
+      sources.mass = dummies_.mass;
+      sources.density = dummies_.density;
+    }
+    return sources;
+  }
   Real beta_max() const { return beta_max_; }
 
   /// Refreshes `pairs` for targets at `position` (list rebuilt when `rebuild`), pairs within `radius`.

@@ -1,0 +1,100 @@
+#pragma once
+// A simulation as a list of phases, the walls they share, and couplings between phases, integrated
+// together by one RK4 loop (Eqs. (4.107)-(4.112)) with one clock.
+//
+// A phase is one particle species with its own sets, material, method options, neighbour lists and
+// RK4 fields (StandardSphPhase, StressParticlePhase). It provides
+//   begin_step()                    copy its state into the first stage state
+//   evaluate_rates(t)               the rates of its stage state at time t
+//   advance_stage(stage, t)         accumulate the rates, form the next state, apply constraints
+//   end_step(dt, step)              the once-per-step move (positions, lists) after step `step`
+//   attach_walls(walls)             the rigid walls, once, before the first step
+// and PhaseOutput for the driver. A coupling (none yet: the water phase of Chapter 8 brings pore
+// pressure, drag and volume fraction) provides add_rates(t, phases...), called after every phase's
+// rates and before the stage update, so it can add its terms to the rates of both phases.
+
+#include <spsph/solver/DummyWalls.hpp>
+#include <spsph/solver/Rk4.hpp>
+#include <spsph/solver/Simulation.hpp>
+#include <spsph/solver/StepClock.hpp>
+
+#include <stdexcept>
+#include <tuple>
+#include <utility>
+
+namespace spsph {
+
+template <int Dim, class ExecSpace, class Phases, class Couplings = std::tuple<>>
+class PhaseSimulation;
+
+template <int Dim, class ExecSpace, class... Phases, class... Couplings>
+class PhaseSimulation<Dim, ExecSpace, std::tuple<Phases...>, std::tuple<Couplings...>>
+    : public Simulation<Dim, typename ExecSpace::memory_space> {
+ public:
+  using memory_space = typename ExecSpace::memory_space;
+  static_assert(sizeof...(Phases) >= 1, "a simulation needs at least one phase");
+
+  PhaseSimulation(Real dt, Phases... phases, Couplings... couplings)
+      : clock_(dt), phases_(std::move(phases)...), couplings_(std::move(couplings)...) {}
+
+  /// Rigid walls of dummy nodes (Section 4.4.1), shared by every phase; before the first step.
+  void set_walls(const DummyWalls<Dim, memory_space>& walls) {
+    walls_ = walls;
+    for_each_phase([&](auto& p) { p.attach_walls(walls_); });
+  }
+
+  void step() override {
+    const Real t0 = clock_.time(), dt = clock_.dt();
+    for_each_phase([](auto& p) { p.begin_step(); });
+    for (int s = 0; s < 4; ++s) {
+      const rk4::Stage stage(s, dt);
+      const Real t = stage.rate_time(t0);
+      for_each_phase([&](auto& p) { p.evaluate_rates(t); });
+      std::apply([&](auto&... c) { (std::apply([&](auto&... p) { c.add_rates(t, p...); }, phases_), ...); },
+                 couplings_);
+      const Real t_state = stage.state_time(t0);
+      for_each_phase([&](auto& p) { p.advance_stage(stage, t_state); });
+    }
+    const long step = clock_.steps() + 1;
+    for_each_phase([&](auto& p) { p.end_step(dt, step); });
+    clock_.advance();
+    ExecSpace().fence();
+  }
+
+  Real time() const override { return clock_.time(); }
+  long steps() const override { return clock_.steps(); }
+  Real dt() const override { return clock_.dt(); }
+  std::size_t phase_count() const override { return sizeof...(Phases); }
+  PhaseOutput<Dim, memory_space>& phase_output(std::size_t p) override {
+    PhaseOutput<Dim, memory_space>* out = nullptr;
+    std::size_t k = 0;
+    for_each_phase([&](auto& phase) {
+      if (k++ == p) out = &phase;
+    });
+    if (!out) throw std::out_of_range("PhaseSimulation: no phase " + std::to_string(p));
+    return *out;
+  }
+  const DummyWalls<Dim, memory_space>& walls() const override { return walls_; }
+
+  template <std::size_t P>
+  auto& phase() {
+    return std::get<P>(phases_);
+  }
+  template <std::size_t P>
+  const auto& phase() const {
+    return std::get<P>(phases_);
+  }
+
+ private:
+  template <class F>
+  void for_each_phase(F&& f) {
+    std::apply([&](auto&... p) { (f(p), ...); }, phases_);
+  }
+
+  StepClock clock_;
+  std::tuple<Phases...> phases_;
+  std::tuple<Couplings...> couplings_;
+  DummyWalls<Dim, memory_space> walls_;
+};
+
+}  // namespace spsph

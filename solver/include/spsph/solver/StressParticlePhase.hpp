@@ -1,0 +1,451 @@
+#pragma once
+// A Stress-Particle SPH phase (Sections 4.8-4.9): velocity on the nodes, stress on a second set of
+// stress-points. The simulation (PhaseSimulation.hpp) drives its RK4 stages. Per RK4 stage
+// (Section 4.6 order):
+//   1. velocity node -> stress-point and stress stress-point -> node (Average, SPH-CSPM/Shepard or
+//      linear MLS interpolation, Eqs. (4.123)-(4.137), or the owner average of Dyka's 1D scheme);
+//   2. node boundary conditions on the interpolated node stress (zero traction, symmetry);
+//   3. stress divergence on the nodes (4.152) with AV between nodes, body force, damping;
+//   4. velocity gradient on the stress-points (4.153), then Jaumann + material rate there;
+//   5. stage update of u (nodes) and sigma, eps_p (stress-points); velocity constraints and the
+//      stress return on the new stage state.
+// Optional CSPM (Eqs. (4.79)-(4.81)) corrects the stress divergence on the nodes (from their
+// stress-point neighbours) and/or the velocity gradient on the stress-points (from their node
+// neighbours). The thesis corrects both (Section 5.3); measured here, correcting both makes the
+// corner of a free top face and a symmetry face unstable for SP2/SP3 under plastic flow (the
+// viscoplastic slope, TestStressParticleSlopes), while either one alone is stable.
+//
+// Positions change once per step, after RK4 (or never: the small-displacement cases of Chapter 5).
+// Neighbour lists (with a Verlet skin), CSPM matrices, transfer weights and kernel gradients are
+// refreshed once per step (InterpolationWeights.hpp) and shared by the four stages, each of which is
+// two fused loops, one over the nodes and one over the stress-points (StressParticleStage.hpp).
+//
+// Motion (Sections 4.9, 6.0): nodes by Eq. (4.113), x += dt (u^n + u^{n+1}) / 2, or XSPH (4.115);
+// stress-points either follow their node at a fixed offset (outside approach, algorithm (A) of
+// Section 6.0, the Chapter 6 default) or move with their interpolated velocity by Eq. (4.113)
+// (algorithm (D), the inside approach's update; with XSPH, by the nodes' XSPH moves interpolated). With positions
+// fixed, node displacements are still integrated by Eq. (4.113) for output.
+
+#include <spsph/core/NodeSet.hpp>
+#include <spsph/core/StressPointSet.hpp>
+#include <spsph/kernels/CspmCorrection.hpp>
+#include <spsph/kernels/InterpolationWeights.hpp>
+#include <spsph/kernels/IsolatedNodes.hpp>
+#include <spsph/kernels/NeighbourList.hpp>
+#include <spsph/kernels/NodeConstraints.hpp>
+#include <spsph/kernels/NodeStressPointInterpolation.hpp>
+#include <spsph/kernels/PairKernelCache.hpp>
+#include <spsph/kernels/PositionUpdate.hpp>
+#include <spsph/kernels/StressParticleRates.hpp>
+#include <spsph/kernels/StressParticleStage.hpp>
+#include <spsph/kernels/StressPointAdaptation.hpp>
+#include <spsph/kernels/StressPointMotion.hpp>
+#include <spsph/kernels/StressRate.hpp>
+#include <spsph/kernels/VelocityGradient.hpp>
+#include <spsph/solver/DummyWalls.hpp>
+#include <spsph/solver/Rk4.hpp>
+#include <spsph/solver/PhaseOutput.hpp>
+#include <spsph/solver/SphSettings.hpp>
+#include <spsph/solver/VerletSkin.hpp>
+
+#include <stdexcept>
+
+namespace spsph {
+
+enum class StressPointMotion {
+  Fixed,                   // positions never change
+  FollowNode,              // x_sp = x_owner + d_sp, d_sp the initial offset (outside approach)
+  InterpolatedVelocity,    // x_sp += dt (u_sp^n + u_sp^{n+1}) / 2, u_sp interpolated from the nodes
+  ConcentrationCriterion,  // InterpolatedVelocity, with a reset to the initial offsets where C_i < C_tol C_i^0
+  VelocityVector,          // 2 per node at x_i +- (r_x, r_y) along u_i, with the motion filter (2D)
+};
+
+enum class NodeStressPointTransfer {
+  Interpolation,  // Average, SPH-CSPM (Shepard) or MLS, per StressParticleSettings::interpolation
+  OwnerAverage,   // outside approach: owner's velocity, mean of owned stresses (Dyka 1995 in 1D)
+};
+
+template <int Dim>
+struct StressParticleSettings : SphSettings<Dim> {
+  StressParticleSettings() { this->update_positions = false; }  // the Chapter 5 cases stay put
+  bool cspm_divergence = false;         // CSPM-corrected stress divergence on the nodes
+  bool cspm_velocity_gradient = false;  // CSPM-corrected velocity gradient on the stress-points
+  NodeStressPointTransfer transfer = NodeStressPointTransfer::Interpolation;
+  InterpolationMethod interpolation = InterpolationMethod::Shepard;  // the thesis's default (Section 4.8.3)
+  int points_per_node = 0;                                           // OwnerAverage: stress-points per node
+  StressPointMotion point_motion = StressPointMotion::Fixed;         // must not be Fixed when nodes move
+  /// InterpolatedVelocity / ConcentrationCriterion with xsph_epsilon > 0: the stress-points move
+  /// with the XSPH velocity of the nodes, interpolated (the thesis updates "the node and
+  /// stress-point positions via the XSPH method", Fig. 5.26); false: with their own interpolated
+  /// velocity by Eq. (4.113), whatever the nodes do.
+  bool point_xsph = true;
+  /// Nodes with no stress-point neighbour get zero velocity (the inside approach's remedy for
+  /// isolated nodes, Fig. 5.20).
+  bool zero_isolated_node_velocity = true;
+  Real concentration_threshold = 0.8;  // ConcentrationCriterion: C_tol / C_i^0 (the thesis adopts 0.8)
+  // VelocityVector: offset r [m] along u (staggering fix: components below dx/5 grow by dx/3, with
+  // dx = lattice_spacing), and the motion filter: re-orient nodes that moved more than
+  // motion_filter_distance [m] over the last motion_filter_steps steps (thesis: 0.125 dx, 1000).
+  Real velocity_vector_radius = 0;
+  Real motion_filter_distance = 0;
+  int motion_filter_steps = 1;
+  /// Outside approach with moving nodes: boundary (B) and isolated-node (C) adaptation, Section 6.0.
+  StressPointAdaptation adaptation{};
+};
+
+template <int Dim, class Material, class Kernel, class ExecSpace = DefaultExecSpace>
+class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_space> {
+ public:
+  using memory_space = typename ExecSpace::memory_space;
+  using Stress = ComponentField<StressLayout<Dim>::count, memory_space>;
+  using Vector = VectorField<Dim, memory_space>;
+  using Scalar = ScalarField<memory_space>;
+  using Fields = ParticleFieldViews<Dim, memory_space>;
+
+  StressParticlePhase(NodeSet<Dim, memory_space> nodes, StressPointSet<Dim, memory_space> points,
+                      const Material& material, const Kernel& kernel, const StressParticleSettings<Dim>& settings,
+                      NodeConstraints<Dim, memory_space> constraints)
+      : nodes_(nodes),
+        points_(points),
+        material_(material),
+        kernel_(kernel),
+        settings_(settings),
+        constraints_(constraints),
+        skin_(kernel.support_radius(), settings.neighbour_skin, settings.update_positions) {
+    check_settings();
+    const std::size_t n = nodes.size(), m = points.size();
+    node_stress_ = Stress("nodes.interpolated_stress", n);
+    node_plastic_strain_ = Scalar("nodes.interpolated_plastic_strain", n);
+    displacement_ = Vector("nodes.displacement", n);
+    u_old_ = Vector("rk4.u_old", n);
+    velocity_ = rk4::Field<Vector>(nodes_.velocity, "rk4.velocity");
+    stress_ = rk4::Field<Stress>(points_.stress, "rk4.stress");
+    plastic_ = rk4::Field<Scalar>(points_.plastic_strain, "rk4.plastic_strain");
+    displacement_scratch_ = Vector("nodes.displacement_scratch", n);
+    allocate_motion_state();
+    refresh_geometry(true);
+    if (settings_.point_motion == StressPointMotion::ConcentrationCriterion)
+      stress_point_concentration(exec_, node_to_points_, nodes_.position, points_.position, points_.mass,
+                                 points_.density, kernel_, initial_concentration_);
+    if (m > 0) {
+      auto rho0 = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Kokkos::subview(points_.density, 0));
+      sound_speed_ = material_.sound_speed(rho0());
+    }
+    apply_node_constraints(exec_, constraints_, nodes_.velocity, node_stress_);
+    refresh_interpolated_fields();
+  }
+
+  /// Rigid walls of dummy nodes (Section 4.4.1, 4.8.6), before the first step.
+  void attach_walls(const DummyWalls<Dim, memory_space>& walls) {
+    if (walls.active() && (settings_.cspm_divergence || settings_.cspm_velocity_gradient))
+      throw std::invalid_argument("StressParticleSolver: dummy-node walls are not combined with CSPM");
+    walls_ = walls;
+    refresh_walls(true);
+  }
+
+  // ---- the RK4 step, driven by PhaseSimulation ----
+  void begin_step() {
+    Kokkos::deep_copy(exec_, u_old_, nodes_.velocity);
+    velocity_.begin(exec_);
+    stress_.begin(exec_);
+    plastic_.begin(exec_);
+  }
+
+  /// One stage's rates: the node loop (stress transfer, BCs, momentum) and the stress-point loop
+  /// (velocity transfer, velocity gradient, constitutive rate).
+  void evaluate_rates(Real t) {
+    MomentumParameters<Dim> params = stage_momentum_parameters<Dim>(settings_, sound_speed_, t);
+    params.cspm = settings_.cspm_divergence;
+    stress_particle_node_stage(exec_, node_to_points_, node_pairs_, node_to_nodes_, node_node_pairs_, velocity_.stage,
+                               nodes_.mass, nodes_.density, points_.mass, points_.density, stress_.stage, constraints_,
+                               params, node_stress_, velocity_.rate, node_walls_);
+    walls_.add_repulsion(exec_, repulsion_pairs_, nodes_.position, velocity_.rate);
+    stress_particle_point_stage(exec_, point_to_nodes_, point_pairs_, velocity_.stage, nodes_.mass, nodes_.density,
+                                stress_.stage, plastic_.stage, material_, t, points_.velocity, stress_.rate,
+                                plastic_.rate, point_walls_);
+  }
+
+  /// Stage update; velocity constraints, isolated nodes and the stress return on its state (at t).
+  void advance_stage(const rk4::Stage& s, Real t) {
+    velocity_.accumulate(exec_, s);
+    stress_.accumulate(exec_, s);
+    plastic_.accumulate(exec_, s);
+    const auto& u = velocity_.produced(s);
+    apply_node_constraints(exec_, constraints_, u, node_stress_);
+    if (isolated_nodes_ > 0) zero_isolated_node_velocities(exec_, isolated_, u);
+    return_stresses_to_yield_surface<ExecSpace, Dim, memory_space>(exec_, stress_.produced(s), plastic_.produced(s),
+                                                                   material_, t);
+  }
+
+  /// The once-per-step move of step number `step` (1 for the first), or, with positions fixed, the
+  /// node displacements by Eq. (4.113) for output.
+  void end_step(Real dt, long step) {
+    if (settings_.update_positions)
+      move_particles(dt, step);
+    else
+      integrate_displacement(exec_, displacement_, u_old_, nodes_.velocity, dt);
+  }
+
+  // ---- state ----
+  const NodeSet<Dim, memory_space>& nodes() const { return nodes_; }
+  const StressPointSet<Dim, memory_space>& stress_points() const { return points_; }
+  const Vector& displacement() const { return displacement_; }
+  /// Stress and plastic strain interpolated onto the nodes, and velocity onto the stress-points, as
+  /// of the last RK4 stage. Call refresh_interpolated_fields() first to have them at the end-of-step
+  /// state (output only: every stage transfers afresh, so the step itself does not need it).
+  const Stress& node_stress() const { return node_stress_; }
+  const Scalar& node_plastic_strain() const { return node_plastic_strain_; }
+  void refresh_interpolated_fields() {
+    apply_interpolation_weights(exec_, point_to_nodes_, point_pairs_.phi, nodes_.velocity, points_.velocity);
+    apply_interpolation_weights(exec_, node_to_points_, node_pairs_.phi, points_.stress, node_stress_);
+    apply_node_constraints(exec_, constraints_, nodes_.velocity, node_stress_);
+    const Kokkos::View<const Real**, Kokkos::LayoutLeft, memory_space> eps(points_.plastic_strain.data(),
+                                                                           points_.size(), 1);
+    const ComponentField<1, memory_space> node_eps(node_plastic_strain_.data(), nodes_.size());
+    apply_interpolation_weights(exec_, node_to_points_, node_pairs_.phi, eps, node_eps);
+    exec_.fence();
+  }
+  Real sound_speed() const { return sound_speed_; }
+  const NeighbourList<memory_space>& node_to_stress_points() const { return node_to_points_; }
+  const NeighbourList<memory_space>& stress_point_to_nodes() const { return point_to_nodes_; }
+  /// How often the neighbour lists were rebuilt (once at construction, then when a skin ran out).
+  long neighbour_list_builds() const { return list_builds_; }
+  /// Nodes with no stress-point neighbour at the last geometry refresh (held at zero velocity when
+  /// settings.zero_isolated_node_velocity).
+  int isolated_nodes() const { return isolated_nodes_; }
+  /// Nodes whose stress-points sat on them after the last step's adaptation ((B) or (C)).
+  int adapted_nodes() const { return adapted_nodes_; }
+  /// Concentration criterion: stress-points moved back to their initial offsets so far.
+  long reset_stress_points() const { return reset_stress_points_; }
+
+  // ---- PhaseOutput ----
+  void refresh_for_output() override { refresh_interpolated_fields(); }
+  Fields node_fields() const override {
+    Fields f;
+    f.position = nodes_.position, f.velocity = nodes_.velocity, f.displacement = displacement_;
+    f.stress = node_stress_, f.plastic_strain = node_plastic_strain_, f.mass = nodes_.mass,
+    f.density = nodes_.density;
+    return f;
+  }
+  Fields stress_point_fields() const override {
+    Fields f;
+    f.position = points_.position, f.velocity = points_.velocity, f.stress = points_.stress;
+    f.plastic_strain = points_.plastic_strain;
+    return f;
+  }
+  Fields stress_carrier() const override {
+    Fields f;
+    f.position = points_.position, f.stress = points_.stress, f.mass = points_.mass, f.density = points_.density;
+    return f;
+  }
+
+ private:
+  static bool owned_motion(StressPointMotion motion) {
+    return motion == StressPointMotion::FollowNode || motion == StressPointMotion::ConcentrationCriterion ||
+           motion == StressPointMotion::VelocityVector;
+  }
+  bool adaptation() const { return settings_.adaptation.boundary || settings_.adaptation.isolated; }
+
+  /// The combinations a phase cannot run, before anything is allocated.
+  void check_settings() const {
+    const std::size_t n = nodes_.size(), m = points_.size();
+    const auto& s = settings_;
+    if (!(s.dt > 0)) throw std::invalid_argument("StressParticleSolver: dt must be > 0");
+    if (s.transfer == NodeStressPointTransfer::OwnerAverage && (s.points_per_node < 1 || m != n * s.points_per_node))
+      throw std::invalid_argument("StressParticleSolver: owner averaging needs points_per_node stress-points per node");
+    if (s.update_positions == (s.point_motion == StressPointMotion::Fixed))
+      throw std::invalid_argument(
+          "StressParticleSolver: moving nodes need a stress-point motion, and fixed nodes StressPointMotion::Fixed");
+    if (s.point_motion == StressPointMotion::VelocityVector &&
+        (Dim != 2 || m != 2 * n || !(s.velocity_vector_radius > 0) || !(s.lattice_spacing > 0) ||
+         s.motion_filter_steps < 1))
+      throw std::invalid_argument(
+          "StressParticleSolver: the velocity-vector approach needs 2D, two stress-points per node, r > 0, dx > 0 "
+          "and motion_filter_steps >= 1");
+    if (adaptation() && !s.update_positions)
+      throw std::invalid_argument("StressParticleSolver: stress-point adaptation needs moving nodes");
+    if (owned_motion(s.point_motion) || adaptation()) {
+      auto owner = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), points_.owner);
+      for (std::size_t j = 0; j < m; ++j)
+        if (owner(j) < 0)
+          throw std::invalid_argument(
+              "StressParticleSolver: this stress-point motion (or adaptation) needs owned (outside) stress-points");
+    }
+  }
+
+  /// The state the stress-point motion rule keeps between steps.
+  void allocate_motion_state() {
+    const std::size_t n = nodes_.size(), m = points_.size();
+    const auto motion = settings_.point_motion;
+    if (adaptation()) adapted_ = FlagField<memory_space>("nodes.adapted", n);
+    if (owned_motion(motion)) {
+      point_offset_ = Vector("stress_points.offset", m);
+      stress_point_offsets(exec_, points_.position, nodes_.position, points_.owner, point_offset_);
+    }
+    if (motion == StressPointMotion::InterpolatedVelocity || motion == StressPointMotion::ConcentrationCriterion)
+      sp_velocity_old_ = Vector("stress_points.velocity_old", m);
+    if (motion == StressPointMotion::ConcentrationCriterion) {
+      initial_offset_ = Vector("stress_points.initial_offset", m);
+      Kokkos::deep_copy(exec_, initial_offset_, point_offset_);
+      concentration_ = Scalar("nodes.concentration", n);
+      initial_concentration_ = Scalar("nodes.initial_concentration", n);
+    }
+    if (motion == StressPointMotion::VelocityVector) {
+      mobile_ = FlagField<memory_space>("nodes.mobile", n);  // all frozen until the first filter pass
+      filter_reference_ = Vector("nodes.filter_reference", n);
+      Kokkos::deep_copy(exec_, filter_reference_, nodes_.position);
+    }
+  }
+
+  /// Neighbour lists (rebuilt when `force` or when the Verlet skin ran out), then everything that
+  /// depends on positions: CSPM matrices, transfer weights, kernel gradients.
+  void refresh_geometry(bool force) {
+    const Real radius = skin_.radius();
+    const bool rebuild = skin_.expired(exec_, force, nodes_.position, points_.position);
+    if (rebuild) {
+      const auto node_grid = build_cell_grid(exec_, nodes_.position, radius);
+      const auto point_grid = build_cell_grid(exec_, points_.position, radius);
+      update_neighbour_list(exec_, node_to_points_, nodes_.position, point_grid, radius, SelfPairs::Include);
+      update_neighbour_list(exec_, point_to_nodes_, points_.position, node_grid, radius, SelfPairs::Include);
+      update_neighbour_list(exec_, node_to_nodes_, nodes_.position, node_grid, radius, SelfPairs::Include);
+      skin_.record(exec_, nodes_.position, points_.position);
+      ++list_builds_;
+    }
+    refresh_walls(rebuild);
+    refresh_transfer_geometry();
+    if (settings_.zero_isolated_node_velocity) {
+      if (isolated_.extent(0) != nodes_.size()) isolated_ = FlagField<memory_space>("nodes.isolated", nodes_.size());
+      isolated_nodes_ = flag_nodes_without_stress_points(exec_, node_to_points_, node_phi_, isolated_);
+    }
+    if (settings_.av_alpha > 0 || settings_.av_beta > 0)  // AV acts between nodes
+      update_pair_kernel_cache(exec_, node_to_nodes_, nodes_.position, nodes_.position, kernel_, node_node_pairs_);
+  }
+
+  /// CSPM matrices, transfer weights and kernel gradients of both transfer lists.
+  void refresh_transfer_geometry() {
+    const std::size_t n = nodes_.size(), m = points_.size();
+    if (settings_.cspm_divergence) {
+      if (node_cspm_.extent(0) != n) node_cspm_ = TensorField<Dim, memory_space>("nodes.cspm_correction", n);
+      compute_cspm_correction(exec_, node_to_points_, nodes_.position, points_.position, points_.mass, points_.density,
+                              kernel_, node_cspm_);
+    }
+    if (settings_.cspm_velocity_gradient) {
+      if (point_cspm_.extent(0) != m) point_cspm_ = TensorField<Dim, memory_space>("stress_points.cspm_correction", m);
+      compute_cspm_correction(exec_, point_to_nodes_, points_.position, nodes_.position, nodes_.mass, nodes_.density,
+                              kernel_, point_cspm_);
+    }
+    if (settings_.transfer == NodeStressPointTransfer::OwnerAverage) {
+      compute_owner_weights(exec_, node_to_points_, points_.owner, true, node_phi_);
+      compute_owner_weights(exec_, point_to_nodes_, points_.owner, false, point_phi_);
+      update_transfer_pair_cache(exec_, node_to_points_, nodes_.position, points_.position, kernel_, node_phi_,
+                                 node_cspm_, node_pairs_);
+      update_transfer_pair_cache(exec_, point_to_nodes_, points_.position, nodes_.position, kernel_, point_phi_,
+                                 point_cspm_, point_pairs_);
+    } else {  // weights and gradients in one pass per list
+      refresh_transfer_pairs(exec_, settings_.interpolation, node_to_points_, nodes_.position, points_.position,
+                             points_.mass, points_.density, kernel_, node_cspm_, node_phi_, node_pairs_);
+      refresh_transfer_pairs(exec_, settings_.interpolation, point_to_nodes_, points_.position, nodes_.position,
+                             nodes_.mass, nodes_.density, kernel_, point_cspm_, point_phi_, point_pairs_);
+    }
+  }
+
+  void refresh_walls(bool rebuild) {
+    const Real radius = skin_.radius();
+    walls_.refresh_node_pairs(exec_, node_walls_, repulsion_pairs_, nodes_.position, kernel_, radius, rebuild);
+    if (walls_.active()) walls_.refresh(exec_, point_walls_, points_.position, kernel_, radius, rebuild);
+  }
+
+  /// The once-per-step move: nodes by Eq. (4.113) or XSPH, stress-points by their motion rule, then
+  /// the geometry refresh.
+  void move_particles(Real dt, long step) {
+    const auto motion = settings_.point_motion;
+    const bool interpolated =
+        motion == StressPointMotion::InterpolatedVelocity || motion == StressPointMotion::ConcentrationCriterion;
+    const bool xsph_points = interpolated && settings_.point_xsph && settings_.xsph_epsilon > 0;
+    if (interpolated) {  // u_sp^{n+1} (kept for output), and u_sp^n for Eq. (4.113)
+      if (!xsph_points) apply_interpolation_weights(exec_, point_to_nodes_, point_pairs_.phi, u_old_, sp_velocity_old_);
+      apply_interpolation_weights(exec_, point_to_nodes_, point_pairs_.phi, nodes_.velocity, points_.velocity);
+    }
+    update_positions(exec_, node_to_nodes_, nodes_.position, nodes_.velocity, u_old_, nodes_.mass, nodes_.density,
+                     kernel_, dt, settings_.xsph_epsilon, true, displacement_, displacement_scratch_);
+    if (xsph_points) {
+      // (D) with XSPH: dx_sp = sum_j phi_sj dx_j, the nodes' XSPH moves of this step interpolated
+      // with the weights of the geometry they were computed on. (Without XSPH this equals (4.113)
+      // with the interpolated velocities, the transfer being linear.) sp_velocity_old_ holds the move.
+      apply_interpolation_weights(exec_, point_to_nodes_, point_pairs_.phi, displacement_scratch_, sp_velocity_old_);
+      add_vector_field(exec_, sp_velocity_old_, points_.position);
+    } else if (interpolated) {
+      advance_with_mean_velocity(exec_, points_.position, sp_velocity_old_, points_.velocity, dt);
+    } else {
+      if (motion == StressPointMotion::VelocityVector) orient_velocity_vector_points(step);
+      follow_owner_nodes(exec_, points_.position, nodes_.position, points_.owner, point_offset_);
+    }
+    if (adaptation()) {  // (B), (C)
+      adapted_nodes_ = flag_adapted_nodes(exec_, settings_.adaptation, node_to_nodes_, nodes_.position, nodes_.velocity,
+                                          node_walls_, walls_.dummies().position, kernel_.support_radius(), adapted_);
+      if (adapted_nodes_ > 0)
+        collapse_onto_flagged_owners(exec_, points_.position, nodes_.position, points_.owner, adapted_);
+    }
+    refresh_geometry(false);
+    if (motion == StressPointMotion::ConcentrationCriterion) reset_dilute_points();
+  }
+
+  /// (F), Section 6.4.2: the motion filter every motion_filter_steps steps, then the offsets along
+  /// the node velocities.
+  void orient_velocity_vector_points(long step) {
+    if (step % settings_.motion_filter_steps == 0)
+      update_mobility(exec_, nodes_.position, filter_reference_, settings_.motion_filter_distance, mobile_);
+    const Real dx = settings_.lattice_spacing;
+    if constexpr (Dim == 2)
+      orient_by_velocity(exec_, nodes_.velocity, mobile_, settings_.velocity_vector_radius, dx / 5, dx / 3,
+                         point_offset_);
+  }
+
+  /// (E), Section 6.4.1, after the update: stress-points of dilute nodes back to their offsets.
+  void reset_dilute_points() {
+    stress_point_concentration(exec_, node_to_points_, nodes_.position, points_.position, points_.mass, points_.density,
+                               kernel_, concentration_);
+    const int moved =
+        reset_dilute_stress_points(exec_, concentration_, initial_concentration_, settings_.concentration_threshold,
+                                   points_.owner, nodes_.position, initial_offset_, points_.position);
+    reset_stress_points_ += moved;
+    if (moved > 0) refresh_geometry(false);
+  }
+
+  ExecSpace exec_;
+  NodeSet<Dim, memory_space> nodes_;
+  StressPointSet<Dim, memory_space> points_;
+  Material material_;
+  Kernel kernel_;
+  StressParticleSettings<Dim> settings_;
+  NodeConstraints<Dim, memory_space> constraints_;
+  VerletSkin<Dim, memory_space> skin_;
+  NeighbourList<memory_space> node_to_points_, point_to_nodes_, node_to_nodes_;
+  TensorField<Dim, memory_space> node_cspm_, point_cspm_;  // empty without CSPM
+  InterpolationWeights<memory_space> node_phi_, point_phi_;
+  TransferPairCache<Dim, memory_space> node_pairs_, point_pairs_;
+  PairKernelCache<Dim, memory_space> node_node_pairs_;  // node -> node kernel data, for AV
+  DummyWalls<Dim, memory_space> walls_;
+  NeighbourList<memory_space> repulsion_pairs_;                 // node -> repulsive boundary particles
+  DummyWallPairs<Dim, memory_space> node_walls_, point_walls_;  // -> dummy pairs (inactive without walls)
+  Vector point_offset_, sp_velocity_old_;
+  Vector displacement_scratch_;
+  long list_builds_ = 0;
+  FlagField<memory_space> isolated_;  // nodes without stress-point neighbours
+  Vector initial_offset_, filter_reference_;
+  Scalar concentration_, initial_concentration_;
+  FlagField<memory_space> mobile_;
+  long reset_stress_points_ = 0;
+  FlagField<memory_space> adapted_;  // nodes adapted by (B)/(C) in the last step
+  int adapted_nodes_ = 0;
+  int isolated_nodes_ = 0;
+  Stress node_stress_;
+  Scalar node_plastic_strain_;
+  Vector displacement_, u_old_;
+  rk4::Field<Vector> velocity_;
+  rk4::Field<Stress> stress_;
+  rk4::Field<Scalar> plastic_;
+  Real sound_speed_ = 0;
+};
+
+}  // namespace spsph

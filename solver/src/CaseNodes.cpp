@@ -1,0 +1,135 @@
+// Nodes and boundary constraints of a case: lattice blocks (Section 4.2.1), initial velocities,
+// and the boundary groups' velocity / traction / symmetry conditions.
+
+#include "CaseSetUp.hpp"
+
+#include <spsph/core/Lattice.hpp>
+#include <spsph/core/StressLayout.hpp>
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace spsph::setup {
+
+namespace {
+
+std::uint32_t face_bits(const std::vector<std::string>& faces) {
+  std::uint32_t bits = 0;
+  for (const auto& f : faces) {
+    const int axis = f[0] - 'x';
+    bits |= f[1] == '-' ? node_flags::face_min(axis) : node_flags::face_max(axis);
+  }
+  return bits;
+}
+
+/// A node is selected when it lies on any listed face or inside the box (docs/case-format.md).
+template <int Dim>
+bool is_selected(const io::Selector& select, std::uint32_t flags, const Real* x, Real tolerance) {
+  if (!select.faces.empty() && (flags & face_bits(select.faces)) != 0) return true;
+  if (!select.has_box) return false;
+  for (int d = 0; d < Dim; ++d)
+    if (x[d] < select.box_min[d] - tolerance || x[d] > select.box_max[d] + tolerance) return false;
+  return true;
+}
+
+template <int Dim>
+NodeSet<Dim, Kokkos::HostSpace> build_nodes(const io::CaseConfig& config) {
+  std::vector<LatticeBlock<Dim>> blocks;
+  std::size_t total = 0;
+  for (std::size_t b = 0; b < config.blocks.size(); ++b) {
+    const auto& bc = config.blocks[b];
+    LatticeBlock<Dim> block;
+    for (int d = 0; d < Dim; ++d) {
+      block.origin[d] = bc.origin[d];
+      block.count[d] = bc.count[d];
+    }
+    block.spacing = config.dx;
+    block.density = config.material.density;
+    block.placement =
+        bc.placement == io::Placement::CellCentred ? LatticePlacement::CellCentred : LatticePlacement::NodeCentred;
+    block.face_volume_fractions = bc.face_volume_fractions;
+    block.group = static_cast<int>(b);
+    blocks.push_back(block);
+    total += block.size();
+  }
+  NodeSet<Dim, Kokkos::HostSpace> nodes(total);
+  std::size_t offset = 0;
+  for (const auto& block : blocks) {
+    fill_lattice_block(nodes, offset, block);
+    offset += block.size();
+  }
+  const Real tolerance = 1e-9 * config.dx;
+  for (const auto& iv : config.initial_velocity)
+    for (std::size_t i = 0; i < total; ++i) {
+      Real x[3] = {};
+      for (int d = 0; d < Dim; ++d) x[d] = nodes.position(i, d);
+      if (is_selected<Dim>(iv.select, nodes.flags(i), x, tolerance))
+        for (int d = 0; d < Dim; ++d) nodes.velocity(i, d) = iv.velocity[d];
+    }
+  return nodes;
+}
+
+template <int Dim>
+NodeConstraints<Dim, MS> build_constraints(const io::CaseConfig& config, const NodeSet<Dim, Kokkos::HostSpace>& nodes,
+                                           std::vector<std::size_t>& group_sizes) {
+  const std::size_t n = nodes.size();
+  NodeConstraints<Dim, Kokkos::HostSpace> host(n);
+  const Real tolerance = 1e-9 * config.dx;
+  for (const auto& group : config.boundaries) {
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      Real x[3] = {};
+      for (int d = 0; d < Dim; ++d) x[d] = nodes.position(i, d);
+      if (!is_selected<Dim>(group.select, nodes.flags(i), x, tolerance)) continue;
+      ++count;
+      for (const auto& [axis, value] : group.fixed_velocity) {
+        host.fixed_velocity_mask(i) |= 1u << axis;
+        host.fixed_velocity(i, axis) = value;
+      }
+      // Zero traction t_c = sigma_nc n_n on each listed face of this node (normal axis n).
+      for (const auto& face : group.select.faces) {
+        const int normal = face[0] - 'x';
+        const std::uint32_t bit = face[1] == '-' ? node_flags::face_min(normal) : node_flags::face_max(normal);
+        if ((nodes.flags(i) & bit) == 0) continue;
+        for (const int c : group.zero_traction) host.zero_stress_mask(i) |= 1u << stress_component<Dim>(normal, c);
+      }
+      if (group.symmetry_axis >= 0) {
+        const int a = group.symmetry_axis;
+        host.fixed_velocity_mask(i) |= 1u << a;
+        host.fixed_velocity(i, a) = 0;
+        for (int t = 0; t < Dim; ++t)
+          if (t != a) host.zero_stress_mask(i) |= 1u << stress_component<Dim>(a, t);
+      }
+    }
+    group_sizes.push_back(count);
+    if (count == 0) throw CaseSetupError("boundary '" + group.name + "': its selector matches no node");
+  }
+  NodeConstraints<Dim, MS> constraints(n);
+  Kokkos::deep_copy(constraints.fixed_velocity_mask, host.fixed_velocity_mask);
+  Kokkos::deep_copy(constraints.fixed_velocity, host.fixed_velocity);
+  Kokkos::deep_copy(constraints.zero_stress_mask, host.zero_stress_mask);
+  constraints.any = !config.boundaries.empty();
+  return constraints;
+}
+
+}  // namespace
+
+template <int Dim>
+NodeSetUp<Dim> set_up_nodes(const io::CaseConfig& config, std::ostream* log) {
+  NodeSetUp<Dim> s;
+  s.host_nodes = build_nodes<Dim>(config);
+  std::vector<std::size_t> group_sizes;
+  s.constraints = build_constraints<Dim>(config, s.host_nodes, group_sizes);
+  if (log)
+    for (std::size_t g = 0; g < group_sizes.size(); ++g)
+      *log << "boundary " << config.boundaries[g].name << ": " << group_sizes[g] << " nodes\n";
+  s.nodes = copy_nodes_to<MS>(s.host_nodes);
+  return s;
+}
+
+template NodeSetUp<1> set_up_nodes<1>(const io::CaseConfig&, std::ostream*);
+template NodeSetUp<2> set_up_nodes<2>(const io::CaseConfig&, std::ostream*);
+template NodeSetUp<3> set_up_nodes<3>(const io::CaseConfig&, std::ostream*);
+
+}  // namespace spsph::setup

@@ -1,0 +1,83 @@
+// Output frames of a simulation's particle sets, and its kinetic energy.
+
+#include "HostCopy.hpp"
+#include "RunOutput.hpp"
+
+#include <spsph/core/StressLayout.hpp>
+
+#include <string>
+#include <utility>
+
+namespace spsph::setup {
+
+namespace {
+
+/// The set's non-empty fields among position, velocity, displacement, stress, plastic strain and
+/// density, in that order.
+template <int Dim>
+io::ParticleFrame particle_frame(const std::string& set, const ParticleFieldViews<Dim, MS>& f) {
+  io::ParticleFrame frame;
+  frame.set = set;
+  frame.dim = Dim;
+  frame.count = f.size();
+  frame.fields.push_back({"position", Dim, flatten(f.position), io::FieldKind::Vector});
+  frame.fields.push_back({"velocity", Dim, flatten(f.velocity), io::FieldKind::Vector});
+  if (f.displacement.extent(0) > 0)
+    frame.fields.push_back({"displacement", Dim, flatten(f.displacement), io::FieldKind::Vector});
+  frame.fields.push_back({"stress", StressLayout<Dim>::count, flatten(f.stress), io::FieldKind::Components});
+  frame.fields.push_back({"plastic_strain", 1, flatten(f.plastic_strain), io::FieldKind::Auto});
+  if (f.density.extent(0) > 0) frame.fields.push_back({"density", 1, flatten(f.density), io::FieldKind::Auto});
+  return frame;
+}
+
+}  // namespace
+
+template <int Dim>
+std::vector<io::ParticleFrame> frames_of(Simulation<Dim, MS>& simulation) {
+  std::vector<io::ParticleFrame> frames;
+  for (std::size_t p = 0; p < simulation.phase_count(); ++p) {
+    const auto& phase = simulation.phase_output(p);
+    const std::string prefix = p == 0 ? "" : "phase" + std::to_string(p) + "_";
+    frames.push_back(particle_frame<Dim>(prefix + "nodes", phase.node_fields()));
+    const auto points = phase.stress_point_fields();
+    if (points.size() > 0) frames.push_back(particle_frame<Dim>(prefix + "stress_points", points));
+  }
+  // The dummy nodes behind the walls (fixed; written with every frame so each frame is complete).
+  if (simulation.walls().active()) {
+    const auto& dummies = simulation.walls().dummies();
+    io::ParticleFrame frame;
+    frame.set = "dummy_nodes";
+    frame.dim = Dim;
+    frame.count = dummies.size();
+    frame.fields.push_back({"position", Dim, flatten(dummies.position), io::FieldKind::Vector});
+    frame.fields.push_back({"wall_distance", 1, flatten(dummies.wall_distance), io::FieldKind::Auto});
+    frames.push_back(std::move(frame));
+  }
+  return frames;
+}
+
+template <int Dim>
+double kinetic_energy(Simulation<Dim, MS>& simulation) {
+  const auto nodes = simulation.phase_output(0).node_fields();
+  const auto velocity = nodes.velocity;
+  const auto mass = nodes.mass;
+  double sum = 0;
+  Kokkos::parallel_reduce(
+      "spsph::kinetic_energy", Kokkos::RangePolicy<Exec>(0, velocity.extent(0)),
+      KOKKOS_LAMBDA(const int i, double& e) {
+        double u2 = 0;
+        for (int d = 0; d < Dim; ++d) u2 += velocity(i, d) * velocity(i, d);
+        e += 0.5 * mass(i) * u2;
+      },
+      sum);
+  return sum;
+}
+
+template std::vector<io::ParticleFrame> frames_of<1>(Simulation<1, MS>&);
+template std::vector<io::ParticleFrame> frames_of<2>(Simulation<2, MS>&);
+template std::vector<io::ParticleFrame> frames_of<3>(Simulation<3, MS>&);
+template double kinetic_energy<1>(Simulation<1, MS>&);
+template double kinetic_energy<2>(Simulation<2, MS>&);
+template double kinetic_energy<3>(Simulation<3, MS>&);
+
+}  // namespace spsph::setup

@@ -1,0 +1,28 @@
+#pragma once
+// Case -> simulation, one function per method, each instantiated per dimension in its own file
+// (SimulationStandardSph<D>D.cpp, SimulationStressParticle<D>D.cpp) so they compile in parallel.
+
+#include <spsph/io/CaseConfig.hpp>
+#include <spsph/solver/Simulation.hpp>
+
+#include <iosfwd>
+#include <memory>
+
+namespace spsph::setup {
+
+template <int Dim>
+using SimulationPtr = std::unique_ptr<Simulation<Dim, DefaultMemorySpace>>;
+
+template <int Dim>
+SimulationPtr<Dim> make_standard_sph_simulation(const io::CaseConfig& config, std::ostream* log);
+template <int Dim>
+SimulationPtr<Dim> make_stress_particle_simulation(const io::CaseConfig& config, std::ostream* log);
+
+/// The simulation the case's method.name asks for.
+template <int Dim>
+SimulationPtr<Dim> make_simulation(const io::CaseConfig& config, std::ostream* log) {
+  if (config.method.method == io::Method::StressParticleSph) return make_stress_particle_simulation<Dim>(config, log);
+  return make_standard_sph_simulation<Dim>(config, log);
+}
+
+}  // namespace spsph::setup
