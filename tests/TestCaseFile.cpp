@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <spsph/io/CaseFile.hpp>
+#include <spsph/io/Names.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -595,6 +596,33 @@ TEST(CaseFile, MalformedOverrides) {
   expect_error(case_1d(), "block", 0, "is an array; name an entry", {"block.count=[5]"});
   expect_error(case_1d(), "dx", 0, "has no key", {"dx.value=1"});
   expect_error(case_1d(), "time.dt", 0, "not a TOML value", {"time.dt=[1,"});
+}
+
+// One name table per closed choice: every spelling parses back to its value, and to_string prints
+// the table's spelling.
+template <class T, std::size_t N>
+void expect_round_trip(const std::array<spsph::io::Named<T>, N>& table) {
+  for (const auto& e : table) {
+    EXPECT_EQ(spsph::io::parse_name(table, e.name), e.value) << e.name;
+    EXPECT_STREQ(spsph::io::to_string(e.value), e.name);
+  }
+  EXPECT_FALSE(spsph::io::parse_name(table, "no_such_name").has_value());
+}
+
+TEST(CaseFile, NameTablesRoundTrip) {
+  using namespace spsph::io;
+  expect_round_trip(kMethodNames);
+  expect_round_trip(kMaterialModelNames);
+  expect_round_trip(kDensityModeNames);
+  expect_round_trip(kPlacementNames);
+  expect_round_trip(kStressPointApproachNames);
+  expect_round_trip(kStressPointTransferNames);
+  expect_round_trip(kStressPointCspmNames);
+  expect_round_trip(kStressPointMotionNames);
+  EXPECT_EQ(name_list(kKernelNames), "cubic_spline, wendland_c2");
+  EXPECT_EQ(name_list(kStressPointLayoutNames,
+                      [](const StressPointLayoutName& e) { return e.approach == StressPointApproach::Inside; }),
+            "SP1, SP2, SP3, SP2_reflected, SP4");
 }
 
 }  // namespace
