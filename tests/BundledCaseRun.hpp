@@ -7,6 +7,7 @@
 #include <spsph/io/CaseFile.hpp>
 #include <spsph/solver/RunCase.hpp>
 
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -49,12 +50,15 @@ struct CaseRun {
 };
 
 /// Runs cases/<name>.toml (with `--set`-style overrides) into a temporary directory named after
-/// `tag` (default: the case name), through the same path as `spsph run`.
+/// `tag` (default: the case name) and the process id, through the same path as `spsph run`. (ctest
+/// runs tests in parallel, and two tests may run the same case: each process gets its own
+/// directory.)
 inline CaseRun run_bundled(const std::string& name, const std::vector<std::string>& overrides = {},
                            const std::string& tag = "") {
   const auto config = spsph::io::parse_case_file(fs::path(SPSPH_SOURCE_DIR) / "cases" / (name + ".toml"), overrides);
   spsph::RunOptions options;
-  options.output_directory = fs::temp_directory_path() / ("spsph_case_" + (tag.empty() ? name : tag));
+  options.output_directory = fs::temp_directory_path() / ("spsph_case_" + (tag.empty() ? name : tag) + "_" +
+                                                          std::to_string(static_cast<long>(::getpid())));
   fs::remove_all(options.output_directory);
   CaseRun run{spsph::run_case(config, options), {}};
   run.probes = read_probes(options.output_directory / "probes.csv");
