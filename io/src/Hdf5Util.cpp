@@ -1,0 +1,66 @@
+#include "Hdf5Util.hpp"
+
+#include <stdexcept>
+
+namespace spsph::io::detail {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+herr_t collect_error(unsigned /*n*/, const H5E_error2_t* err, void* client) {
+  auto* out = static_cast<std::string*>(client);
+  if (err != nullptr && err->desc != nullptr && *err->desc != '\0') {
+    if (!out->empty()) *out += "; ";
+    if (err->func_name != nullptr) *out += std::string(err->func_name) + ": ";
+    for (const char* c = err->desc; *c != '\0'; ++c) *out += (*c == '\n' ? ' ' : *c);  // keep it one line
+  }
+  return 0;
+}
+
+// Must run right after the failing call: the next HDF5 call clears the stack.
+std::string error_stack() {
+  std::string text;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, collect_error, &text);
+  H5Eclear2(H5E_DEFAULT);
+  return text;
+}
+
+}  // namespace
+
+[[noreturn]] void fail(const fs::path& file, const std::string& what) {
+  const std::string stack = error_stack();
+  throw std::runtime_error("HDF5 error in '" + file.string() + "' while " + what +
+                           (stack.empty() ? std::string() : " (" + stack + ")"));
+}
+
+Handle checked(hid_t id, Handle::Closer closer, const fs::path& file, const std::string& what) {
+  if (id < 0) fail(file, what);
+  return Handle(id, closer);
+}
+
+void check(herr_t status, const fs::path& file, const std::string& what) {
+  if (status < 0) fail(file, what);
+}
+
+void write_string_attribute(hid_t object, const char* name, const std::string& value, const fs::path& file) {
+  const std::string what = std::string("writing attribute '") + name + "'";
+  Handle type = checked(H5Tcopy(H5T_C_S1), H5Tclose, file, what);
+  check(H5Tset_size(type.get(), value.size() + 1), file, what);
+  check(H5Tset_strpad(type.get(), H5T_STR_NULLTERM), file, what);
+  Handle space = checked(H5Screate(H5S_SCALAR), H5Sclose, file, what);
+  Handle attr =
+      checked(H5Acreate2(object, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose, file, what);
+  check(H5Awrite(attr.get(), type.get(), value.c_str()), file, what);
+}
+
+void write_scalar_attribute(hid_t object, const char* name, hid_t file_type, hid_t mem_type, const void* value,
+                            const fs::path& file) {
+  const std::string what = std::string("writing attribute '") + name + "'";
+  Handle space = checked(H5Screate(H5S_SCALAR), H5Sclose, file, what);
+  Handle attr =
+      checked(H5Acreate2(object, name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose, file, what);
+  check(H5Awrite(attr.get(), mem_type, value), file, what);
+}
+
+}  // namespace spsph::io::detail
