@@ -245,8 +245,8 @@ void split_positions(const H5Reader::Dataset& position, std::vector<double>& x, 
   }
 }
 
-int render(const RenderCommandOptions& o, std::ostream& out) {
-  // Options that need no file.
+/// The options that need no file.
+void check_options(const RenderCommandOptions& o) {
   if (!o.range.empty() && o.range.size() != 2) throw RenderInputError("--range takes two values: MIN MAX");
   if (o.range.size() == 2 && !(o.range[0] < o.range[1])) throw RenderInputError("--range: MIN must be below MAX");
   if (!o.viewport.empty() && o.viewport.size() != 4)
@@ -257,6 +257,77 @@ int render(const RenderCommandOptions& o, std::ostream& out) {
   if (o.width < 200 || o.width > io::PngImage::max_extent)
     throw RenderInputError("--width must be in 200.." + std::to_string(io::PngImage::max_extent));
   if (o.component && *o.component < 0) throw RenderInputError("--component must be >= 0");
+}
+
+/// Applies --component to `choice`, then checks that the component it picks exists in `data`.
+void choose_component(const RenderCommandOptions& o, const H5Reader::Dataset& data, int dim, FieldChoice& choice) {
+  if (o.component) {
+    if (choice.component >= 0 || choice.norm)
+      throw RenderInputError("--component does not go with --field " + o.field + " (it picks its own component)");
+    if (*o.component >= data.components)
+      throw RenderInputError("--component " + std::to_string(*o.component) + " out of range: '" + choice.dataset +
+                             "' has " + std::to_string(data.components) + " component" +
+                             (data.components == 1 ? "" : "s") + " (0.." + std::to_string(data.components - 1) + ")");
+    choice.component = *o.component;
+    choice.label = choice.dataset + " (" + std::to_string(choice.component) + ")";
+    if (choice.dataset == "stress" && choice.component < static_cast<int>(stress_component_names(dim).size()))
+      choice.label = "s" + stress_component_names(dim)[static_cast<std::size_t>(choice.component)];
+  }
+  if (choice.component < 0 && !choice.norm && data.components > 1)
+    throw RenderInputError("'" + choice.dataset + "' has " + std::to_string(data.components) +
+                           " components: pick one with --component K (0.." + std::to_string(data.components - 1) + ")" +
+                           (choice.dataset == "stress" ? ", or use sxx, syy, ..." : "") +
+                           (choice.dataset == "velocity" ? ", or use ux, uy, speed" : ""));
+  if (choice.component >= data.components)
+    throw RenderInputError("'" + o.field + "' needs component " + std::to_string(choice.component) + " of '" +
+                           choice.dataset + "', which has " + std::to_string(data.components));
+}
+
+/// One value per particle: the chosen component, or the norm over all components.
+std::vector<double> particle_values(const H5Reader::Dataset& data, const FieldChoice& choice) {
+  std::vector<double> value(data.count);
+  const auto c = static_cast<std::size_t>(data.components);
+  for (std::size_t i = 0; i < data.count; ++i) {
+    if (choice.norm) {
+      double s = 0;
+      for (std::size_t k = 0; k < c; ++k) s += data.values[i * c + k] * data.values[i * c + k];
+      value[i] = std::sqrt(s);
+    } else {
+      value[i] = data.values[i * c + static_cast<std::size_t>(std::max(choice.component, 0))];
+    }
+  }
+  return value;
+}
+
+/// The frame time and field label to draw, the --range and --viewport given, and the disc diameter:
+/// --diameter, else the initial lattice spacing.
+io::RenderOptions render_options(const RenderCommandOptions& o, const H5Reader& file, double time,
+                                 const std::string& label, const io::RenderInput& input) {
+  io::RenderOptions ro;
+  ro.width = o.width;
+  ro.time = time;
+  ro.field_label = label;
+  if (o.range.size() == 2) {
+    ro.range_min = o.range[0];
+    ro.range_max = o.range[1];
+  }
+  if (o.viewport.size() == 4) ro.viewport = io::Viewport{o.viewport[0], o.viewport[1], o.viewport[2], o.viewport[3]};
+  if (o.diameter) {
+    ro.diameter = o.diameter;
+  } else {
+    // The initial lattice spacing (the case's dx): the median nearest distance in the first frame.
+    const std::string first_set = "/frames/" + pick_frame(file.members("/frames"), "first", o.input) + "/" + o.set;
+    std::vector<double> x0, y0;
+    if (file.exists(first_set + "/position")) split_positions(file.read(first_set + "/position"), x0, y0);
+    double d = io::median_nearest_distance(x0, y0);
+    if (!(d > 0)) d = io::median_nearest_distance(input.x, input.y);
+    if (d > 0) ro.diameter = d;
+  }
+  return ro;
+}
+
+int render(const RenderCommandOptions& o, std::ostream& out) {
+  check_options(o);
 
   std::error_code ec;
   if (!fs::exists(o.input, ec)) throw RenderInputError("no such file '" + o.input + "'");
@@ -288,40 +359,11 @@ int render(const RenderCommandOptions& o, std::ostream& out) {
   if (data.count != position.count)
     throw RenderInputError("'" + choice.dataset + "' has " + std::to_string(data.count) + " rows but the set has " +
                            std::to_string(position.count) + " particles");
-  if (o.component) {
-    if (choice.component >= 0 || choice.norm)
-      throw RenderInputError("--component does not go with --field " + o.field + " (it picks its own component)");
-    if (*o.component >= data.components)
-      throw RenderInputError("--component " + std::to_string(*o.component) + " out of range: '" + choice.dataset +
-                             "' has " + std::to_string(data.components) + " component" +
-                             (data.components == 1 ? "" : "s") + " (0.." + std::to_string(data.components - 1) + ")");
-    choice.component = *o.component;
-    choice.label = choice.dataset + " (" + std::to_string(choice.component) + ")";
-    if (choice.dataset == "stress" && choice.component < static_cast<int>(stress_component_names(dim).size()))
-      choice.label = "s" + stress_component_names(dim)[static_cast<std::size_t>(choice.component)];
-  }
-  if (choice.component < 0 && !choice.norm && data.components > 1)
-    throw RenderInputError("'" + choice.dataset + "' has " + std::to_string(data.components) +
-                           " components: pick one with --component K (0.." + std::to_string(data.components - 1) + ")" +
-                           (choice.dataset == "stress" ? ", or use sxx, syy, ..." : "") +
-                           (choice.dataset == "velocity" ? ", or use ux, uy, speed" : ""));
-  if (choice.component >= data.components)
-    throw RenderInputError("'" + o.field + "' needs component " + std::to_string(choice.component) + " of '" +
-                           choice.dataset + "', which has " + std::to_string(data.components));
+  choose_component(o, data, dim, choice);
 
   io::RenderInput input;
   split_positions(position, input.x, input.y);
-  input.value.resize(data.count);
-  const auto c = static_cast<std::size_t>(data.components);
-  for (std::size_t i = 0; i < data.count; ++i) {
-    if (choice.norm) {
-      double s = 0;
-      for (std::size_t k = 0; k < c; ++k) s += data.values[i * c + k] * data.values[i * c + k];
-      input.value[i] = std::sqrt(s);
-    } else {
-      input.value[i] = data.values[i * c + static_cast<std::size_t>(std::max(choice.component, 0))];
-    }
-  }
+  input.value = particle_values(data, choice);
   // Wall / dummy nodes, when the run has them, in grey underneath.
   const std::string dummy_set = "dummy_nodes";
   if (o.set != dummy_set && file.exists(frame + "/" + dummy_set + "/position")) {
@@ -330,26 +372,7 @@ int render(const RenderCommandOptions& o, std::ostream& out) {
   }
   if (input.x.empty()) throw RenderInputError("set '" + o.set + "' of frame " + frame_name + " has no particles");
 
-  io::RenderOptions ro;
-  ro.width = o.width;
-  ro.time = time;
-  ro.field_label = choice.label;
-  if (o.range.size() == 2) {
-    ro.range_min = o.range[0];
-    ro.range_max = o.range[1];
-  }
-  if (o.viewport.size() == 4) ro.viewport = io::Viewport{o.viewport[0], o.viewport[1], o.viewport[2], o.viewport[3]};
-  if (o.diameter) {
-    ro.diameter = o.diameter;
-  } else {
-    // The initial lattice spacing (the case's dx): the median nearest distance in the first frame.
-    const std::string first_set = "/frames/" + pick_frame(file.members("/frames"), "first", o.input) + "/" + o.set;
-    std::vector<double> x0, y0;
-    if (file.exists(first_set + "/position")) split_positions(file.read(first_set + "/position"), x0, y0);
-    double d = io::median_nearest_distance(x0, y0);
-    if (!(d > 0)) d = io::median_nearest_distance(input.x, input.y);
-    if (d > 0) ro.diameter = d;
-  }
+  const io::RenderOptions ro = render_options(o, file, time, choice.label, input);
 
   io::RenderLayout layout;
   const io::PngImage image = io::render_particles(input, ro, &layout);
