@@ -4,7 +4,7 @@
 //
 //   Standard SPH: du_i/dt = sum_j V (sigma_i + sigma_j) dW_ij/dx_i, dsigma_i/dt = sum_j V (u_j - u_i) dW_ij/dx_i
 //   Stress-Particle SPH (Dyka 1995): two stress-points per node at +-dx/4, volume dx/2; a node's
-//   stress is the mean of its pair, a stress-point's velocity its node's (L1555).
+//   stress is the mean of its pair, a stress-point's velocity its node's (Section 4.8).
 //
 // What it shows (and why the Dyka 1995 bar cannot meet a "plateaus within 5 %" criterion at 41
 // nodes without AV, whichever method): at h = dx both schemes have the same phase error at

@@ -105,7 +105,7 @@ class InterpolationMethodsTest : public ::testing::Test {
   }
 
   /// The stress-point sets every direction is checked with: the inside layouts SP1, SP2 (and SP3,
-  /// SP4 in 2D) and the outside layouts IIB (and IA in 2D), r = dx / 3 (L1641).
+  /// SP4 in 2D) and the outside layouts IIB (and IA in 2D), r = dx / 3 (Section 4.8.4).
   static std::vector<Particles> stress_point_sets() {
     std::vector<Particles> sets;
     if constexpr (D == 3) {

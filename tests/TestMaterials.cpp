@@ -163,8 +163,8 @@ TEST(LinearElastic, SoundSpeedIsSqrtEOverRho) {
   LinearElastic steel;
   steel.young_modulus = 200e9;
   steel.poisson_ratio = 0.3;
-  EXPECT_NEAR(steel.sound_speed(7833), 5053.02, 0.005);        // thesis L1820
-  EXPECT_NEAR(slope_elastic().sound_speed(2000), 200, 1e-12);  // thesis L1937
+  EXPECT_NEAR(steel.sound_speed(7833), 5053.02, 0.005);        // thesis Section 5.2
+  EXPECT_NEAR(slope_elastic().sound_speed(2000), 200, 1e-12);  // thesis Section 5.4
 }
 
 TEST(LinearElastic, ValidateNamesTheParameter) {

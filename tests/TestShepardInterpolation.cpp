@@ -36,7 +36,7 @@ class ShepardInterpolationTest : public ::testing::Test {
     return spsph::make_lattice_nodes<D, MS>(b);
   }
 
-  /// Targets: the nodes themselves plus the SP1 stress-points at the quad centres (Section 4.4.1).
+  /// Targets: the nodes themselves plus the SP1 stress-points at the quad centres (Section 4.8.4).
   spsph::VectorField<D, MS> targets(const spsph::NodeSet<D, MS>& n) const {
     const int m = nodes_per_axis() - 1;
     std::size_t count = 1;

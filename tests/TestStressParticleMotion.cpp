@@ -228,8 +228,9 @@ TEST(StressParticleMotion, ElasticSlopeWithMovingParticlesMatchesTheFixedRun) {
   EXPECT_NEAR(moving.probes["disp_x0_y10"].back(), fixed.probes["disp_x0_y10"].back(), 0.01 * 0.0103);
 }
 
-// Inside approach, L1990: a node that interacts with no stress-point is held at zero velocity
-// (and, with the option off, keeps drifting: nothing else acts on it without gravity).
+// Inside approach, Section 5.5.1 (Figure 5.20): a node that interacts with no stress-point is held
+// at zero velocity (and, with the option off, keeps drifting: nothing else acts on it without
+// gravity).
 double isolated_node_speed_after_a_step(bool zero_isolated) {
   auto main_block = block();
   spsph::LatticeBlock<2> lone;

@@ -26,7 +26,8 @@ std::string configuration(const std::string& name) { return "stress_points.confi
 // Thesis settings (h = 0.8 dx, CSPM, damping 50 1/s, gravity ramped over 1 s, t = 2 s): every
 // configuration settles to the lithostatic sigma_yy along the symmetry face, with a smooth field.
 // Measured roughness: SP1 1.09 kPa, SP2 1.71 kPa, SP3 1.63 kPa; Standard SPH 1.47 kPa: at these
-// settings our Standard SPH shows no zero-energy singularities (the thesis's does, L1849).
+// settings our Standard SPH shows no zero-energy singularities (the thesis's does, Section 5.3.1,
+// Figure 5.4).
 TEST(StressParticleSlopes, ElasticSp1Sp2Sp3SettleToTheLithostaticStress) {
   const std::map<std::string, double> depth_of = {{"syy_x0_y2p5", 7.5}, {"syy_x0_y5", 5.0}, {"syy_x0_y7p5", 2.5}};
   for (const std::string sp : {"SP1", "SP2", "SP3"}) {
@@ -81,8 +82,8 @@ void expect_failure_in_the_thesis_window(const std::string& sp) {
   EXPECT_GT(t_fail, 5.4) << sp;
   EXPECT_LT(t_fail, 5.9) << sp;
   EXPECT_NEAR(fos, 0.255, 0.02) << sp;
-  // It starts at the toe (the bottom-right corner yields first, L1872), long before: measured
-  // 1.04-1.12 s at (10, 0.5).
+  // It starts at the toe (the bottom-right corner yields first, Section 5.3.2), long before:
+  // measured 1.04-1.12 s at (10, 0.5).
   EXPECT_LT(metric(run.result.summary, "probe.eps_p_x10_y0p5.first_nonzero_time"), t_fail - 3.0) << sp;
   EXPECT_EQ(run.result.summary.n_stress_points, sp == "SP1" ? 400u : sp == "SP2" ? 800u : 1200u);
 }

@@ -39,7 +39,7 @@ spsph::LinearElastic steel() {
   return m;
 }
 
-/// Two stress-points per node at +-dx/4: "on either side" of each node (L979).
+/// Two stress-points per node at +-dx/4: "on either side" of each node (Section 4.1, Figure 4.1a).
 BarStressParticleSolver bar_stress_particle_solver(const spsph::NodeSet<1, MS>& nodes,
                                                    spsph::NodeStressPointTransfer transfer) {
   spsph::StressPointLayoutOptions layout;

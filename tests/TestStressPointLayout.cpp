@@ -1,6 +1,7 @@
 // Stress-point layouts of Stress-Particle SPH (Section 4.8.4): inside-approach configurations
-// SP1/SP2/SP3/SP2Reflected/SP4 (L1630, L1928), outside-approach configurations IA-IID
-// (Eq. (4.138), Figure 6.1), the L1641 equivalence of IIB and SP2, and the mass rules (L1645).
+// SP1/SP2/SP3/SP2Reflected/SP4 (Sections 4.8.4, 5.4), outside-approach configurations IA-IID
+// (Eq. (4.138), Figure 6.1), the Section 4.8.4 equivalence of IIB and SP2, and the mass rules
+// (Eq. (4.139)).
 
 #include "TestCommon.hpp"
 
@@ -198,7 +199,7 @@ TEST(StressPointLayout, InsideExactPositionsInOneQuad) {
 }
 
 TEST(StressPointLayout, InsideSP2AndSP3AreTriangleCentroidsOfTheNodes) {
-  // Nodes 1-4 clockwise from bottom-left (L1630), read from the generated lattice itself.
+  // Nodes 1-4 clockwise from bottom-left (Section 4.8.4), read from the generated lattice itself.
   const auto b = block2(2, 2, 0.3, 2.0, 1.0);
   const auto x = spsph::test::to_host(spsph::make_lattice_nodes<2, Host>(b).position);
   auto node = [&](int i) { return Point{x(i, 0), x(i, 1)}; };
@@ -227,7 +228,7 @@ TEST(StressPointLayout, InsideSP4IsSP2UnionReflectedSP2) {
   both.insert(both.end(), refl.begin(), refl.end());
   EXPECT_EQ(sp4.size(), std::size_t(6 * 4 * 4));
   expect_same_sets(sp4, both, 1e-12);
-  // Reflected SP2 is SP2 mirrored about the block's vertical mid-line (L1928).
+  // Reflected SP2 is SP2 mirrored about the block's vertical mid-line (Section 5.4).
   const Real mid = b.origin[0] + 0.5 * (b.count[0] - 1) * b.spacing;
   auto mirrored = positions2(spsph::make_inside_stress_points<2, Space>(b, InsideConfiguration::SP2));
   for (auto& p : mirrored) p[0] = 2 * mid - p[0];
@@ -271,10 +272,10 @@ TEST(StressPointLayout, InsideMassIsInteriorNodeMassOverPointsPerQuad) {
 }
 
 TEST(StressPointLayout, InsideTotalMassAgainstTheNodes) {
-  // L1645: inside-approach stress-points ignore the boundary node masses, so Eq. (4.139) holds only
-  // by coincidence. With the Section 4.2.1 edge/corner fractions a node-centred rectangle's nodes
-  // total rho (nx-1)(ny-1) dx^2, the same as the stress-points; with full volumes on every node the
-  // nodes carry rho dx^2 (nx + ny - 1) more.
+  // Section 4.8.4: inside-approach stress-points ignore the boundary node masses, so Eq. (4.139)
+  // holds only by coincidence. With the Section 4.2.1 edge/corner fractions a node-centred
+  // rectangle's nodes total rho (nx-1)(ny-1) dx^2, the same as the stress-points; with full volumes
+  // on every node the nodes carry rho dx^2 (nx + ny - 1) more.
   const int nx = 21, ny = 13;
   auto b = block2(nx, ny, 0.01);
   const Real cell = b.density * b.spacing * b.spacing;
@@ -342,7 +343,7 @@ TEST(StressPointLayout, OutsideOffsetsPerConfiguration) {
         EXPECT_NEAR(x[p][1] - xn(i, 1), s[k][1] * r, 1e-14) << spsph::to_string(config) << " node " << i;
       }
   }
-  // IA and IB differ only in the side of the node (L2115).
+  // IA and IB differ only in the side of the node (Section 6.2).
   const auto ia = positions2(spsph::make_outside_stress_points<2, Space>(nodes, b.spacing, OutsideConfiguration::IA));
   const auto ib = positions2(spsph::make_outside_stress_points<2, Space>(nodes, b.spacing, OutsideConfiguration::IB));
   for (std::size_t i = 0; i < nodes.size(); ++i) {
@@ -406,8 +407,9 @@ TEST(StressPointLayout, OutsideTakesDensityAndVelocityFromOwnerAcrossSpaces) {
 }
 
 TEST(StressPointLayout, IIBInteriorEqualsSP2ForRDxOverThree) {
-  // L1641: with r = dx/3 the interior node-stress-point arrangement of IIB is that of SP2. The
-  // interior stress-points of IIB are those inside the block; the others stick out of its faces.
+  // Section 4.8.4: with r = dx/3 the interior node-stress-point arrangement of IIB is that of SP2.
+  // The interior stress-points of IIB are those inside the block; the others stick out of its
+  // faces.
   const auto b = block2(21, 21, 0.01, 0.3, -0.7);
   const auto nodes = spsph::make_lattice_nodes<2, Space>(b);
   auto interior = [&](const std::vector<Point>& all) {

@@ -1,4 +1,4 @@
-// Case-file section [[wall]]: rigid no-slip walls of dummy nodes (Section 4.4.1).
+// Case-file section [[wall]]: rigid no-slip walls of dummy nodes (Section 4.4).
 
 #include "CaseSections.hpp"
 

@@ -1,5 +1,5 @@
 #pragma once
-// Dummy (boundary) nodes behind rigid walls (Section 4.4.1, L1268-1295): three layers at dx
+// Dummy (boundary) nodes behind rigid walls (Section 4.4, Figure 4.6): three layers at dx
 // spacing behind the wall, fixed in place. Their velocity and stress are not stored: both depend
 // on the interior particle A they interact with, u_B = (1 - beta) u_A + beta u_wall with
 // beta = min(beta_max, 1 + d_B / d_A) (Eqs. (4.61)-(4.63)) and sigma_B = sigma_A (4.64), so the

@@ -1,14 +1,15 @@
 #pragma once
 // Initial placement of the stress-points of Stress-Particle SPH around a lattice of nodes
-// (Section 4.8.4, "Node-stress-point arrangement", thesis L1630-1651):
+// (thesis Section 4.8.4, "Node-stress-point arrangement", and its "Mass distribution"):
 //
 //  * inside approach: a fixed set of stress-points inside every virtual quadrilateral of four
-//    neighbouring nodes (Figure 4.7: SP1, SP2, SP3; Section 5.3 L1928: reflected SP2 and SP4);
+//    neighbouring nodes (Figure 4.7: SP1, SP2, SP3; Section 5.4, Figure 5.13: reflected SP2 and
+//    SP4);
 //  * outside approach: every node owns n_sp stress-points at (+-r_x, +-r_y), r_x = r_y = r = l dx,
 //    0 < l <= 1/2, Eq. (4.138) (Figure 4.8, labels of Figure 6.1: IA, IB, IIA-IID, IIIA).
 //
-// The configurations are defined by the thesis in 2D. In 1D the text defines only the bar of
-// Dyka, Randles and Ingel (1995): two stress-points "on either side of each node" (L979, L1555),
+// The configurations are defined by the thesis in 2D. In 1D the text defines only the bar of Dyka,
+// Randles and Ingel (1995): two stress-points "on either side of each node" (Sections 4.1, 4.8),
 // which is what every two-per-node outside configuration reduces to on the x axis. 3D is not
 // defined and throws. Generation runs once at set-up, on the host; the result is copied to the
 // requested memory space.
@@ -35,13 +36,14 @@ inline void throw_stress_point_layout_undefined(const std::string& what, const s
 }  // namespace detail
 
 /// Stress-points inside each virtual quadrilateral (inside approach). Offsets from the quad's
-/// bottom-left node 1, in units of dx; nodes 1, 2, 3, 4 run clockwise from bottom-left (L1630).
+/// bottom-left node 1, in units of dx; nodes 1, 2, 3, 4 run clockwise from bottom-left
+/// (Section 4.8.4).
 enum class InsideConfiguration {
-  SP1,           // 1: (1/2, 1/2), the centre of nodes 1-4 (L1630)
+  SP1,           // 1: (1/2, 1/2), the centre of nodes 1-4 (Section 4.8.4)
   SP2,           // 2: centroids of the triangles split by the diagonal 2-4: (1/3, 1/3), (2/3, 2/3)
   SP3,           // 3: centroids of (1,2,4), (1,3,4), (2,3,centre): (1/3,1/3), (2/3,1/3), (1/2,5/6)
-  SP2Reflected,  // 2: SP2 reflected, diagonal 1-3: (2/3, 1/3), (1/3, 2/3) (L1928)
-  SP4,           // 4: SP2 and reflected SP2 together (L1928)
+  SP2Reflected,  // 2: SP2 reflected, diagonal 1-3: (2/3, 1/3), (1/3, 2/3) (Section 5.4)
+  SP4,           // 4: SP2 and reflected SP2 together (Section 5.4)
 };
 
 /// Stress-points owned by each node (outside approach), at (sx r, sy r) with signs sx, sy = +-1.
@@ -56,7 +58,8 @@ enum class OutsideConfiguration {
 };
 
 struct StressPointLayoutOptions {
-  /// l in r = l dx, Eq. (4.138): 0 < l <= 1/2. The thesis uses r = dx/3 for most runs (L1641).
+  /// l in r = l dx, Eq. (4.138): 0 < l <= 1/2. The thesis uses r = dx/3 for most runs
+  /// (Section 4.8.4).
   Real offset_fraction = 1.0 / 3.0;
 };
 
@@ -150,18 +153,18 @@ inline OutsideConfiguration parse_outside_configuration(const std::string& name)
 /// Offsets of the stress-points of one quad from its bottom-left node, in units of dx, in the
 /// order the generator writes them.
 ///
-/// 2D, from the text of L1630 (Figure 4.7 itself is an image): SP1 at the quad centre; SP2 at the
-/// centroids of triangles (1,2,4) and (2,3,4); SP3 at the centroids of (1,2,4), (1,3,4) and
+/// 2D, from the text of Section 4.8.4 (Figure 4.7 itself is an image): SP1 at the quad centre; SP2
+/// at the centroids of triangles (1,2,4) and (2,3,4); SP3 at the centroids of (1,2,4), (1,3,4) and
 /// (2,3,quad centre). Note the first two SP3 triangles overlap (both contain node 1 and 4): the
-/// text says so literally and the spec table follows it, so this does too. Reflected SP2 (L1928,
-/// "horizontally reflected"): reflecting SP2 about either the vertical or the horizontal mid-line
-/// of the quad gives the same set, (2/3,1/3) and (1/3,2/3), so that phrase is not ambiguous. SP4 is
-/// SP2 followed by reflected SP2 (L1928).
+/// text says so literally and the spec table follows it, so this does too. Reflected SP2
+/// (Section 5.4, "horizontally reflected"): reflecting SP2 about either the vertical or the
+/// horizontal mid-line of the quad gives the same set, (2/3,1/3) and (1/3,2/3), so that phrase is
+/// not ambiguous. SP4 is SP2 followed by reflected SP2 (Section 5.4, Figure 5.13).
 ///
-/// 1D (not in the text for the inside approach): SP1 puts one stress-point midway between each
-/// pair of nodes, as in Figure 4.1a; SP2 splits each segment in thirds, the x-projection of the 2D
-/// SP2 (its interior then equals two stress-points at +-dx/3 on either side of every node, the 1D
-/// analogue of L1641). SP3, SP2Reflected and SP4 have no 1D meaning and throw.
+/// 1D (not in the text for the inside approach): SP1 puts one stress-point midway between each pair
+/// of nodes, as in Figure 4.1a; SP2 splits each segment in thirds, the x-projection of the 2D SP2
+/// (its interior then equals two stress-points at +-dx/3 on either side of every node, the 1D
+/// analogue of Section 4.8.4's IIB = SP2). SP3, SP2Reflected and SP4 have no 1D meaning and throw.
 template <int Dim>
 std::vector<Vec<Dim>> inside_stress_point_offsets(InsideConfiguration config) {
   static_assert(Dim >= 1 && Dim <= 3, "Dim must be 1, 2 or 3");
@@ -206,21 +209,22 @@ std::vector<Vec<Dim>> inside_stress_point_offsets(InsideConfiguration config) {
 /// Signs (sx, sy) of the offsets (sx r, sy r) of the stress-points owned by one node, in the order
 /// the generator writes them.
 ///
-/// 2D, from the spec table (the Chapter 6 text describing Figure 6.1, around L2115 and L2271):
-/// IIA two below, IIB upper-right/lower-left, IIC two above (L2119: "two stress-points above each
+/// 2D, from the spec table (the Chapter 6 text describing Figure 6.1, Sections 6.2 and 6.5): IIA
+/// two below, IIB upper-right/lower-left, IIC two above (Section 6.2: "two stress-points above each
 /// node on either side"), IID upper-left/lower-right. IA and IB: the text only says that there is
 /// one stress-point per node and that they differ by "which side of the node the stress-point is
-/// positioned" (L2115); which is which is not stated. Chosen here: IA = (+r, +r), the single
-/// stress-point drawn with positive r_x, r_y in Figure 4.8a (L1634) and the upper-right point that
-/// IIB shares; IB = (-r, +r), its mirror image, so that the two differ only in the side of the node.
-/// IIIA: the text says only "three stress-points per node" (L2162) and Figure 6.1 is an image.
-/// Chosen here: three of the four (+-r, +-r) corners of Eq. (4.138), the rule every other outside
-/// configuration follows (Figure 4.8's four-per-node layout is all four corners), namely IIA's two
-/// points below the node plus IA's upper-right one, (-r, -r), (+r, -r), (+r, +r).
+/// positioned" (Section 6.2, Figure 6.4); which is which is not stated. Chosen here: IA = (+r, +r),
+/// the single stress-point drawn with positive r_x, r_y in Figure 4.8a (Section 4.8.4) and the
+/// upper-right point that IIB shares; IB = (-r, +r), its mirror image, so that the two differ only
+/// in the side of the node. IIIA: the text says only "three stress-points per node" (Section 6.3)
+/// and Figure 6.1 is an image. Chosen here: three of the four (+-r, +-r) corners of Eq. (4.138),
+/// the rule every other outside configuration follows (Figure 4.8's four-per-node layout is all
+/// four corners), namely IIA's two points below the node plus IA's upper-right one, (-r, -r),
+/// (+r, -r), (+r, +r).
 ///
 /// 1D: the offsets are the x components, so IA = +r, IB = -r and every two-per-node configuration
-/// is the Dyka (1995) bar, one stress-point on either side of each node at -r and +r (L979, L1555).
-/// IIIA would put two stress-points on the same spot in 1D and throws.
+/// is the Dyka (1995) bar, one stress-point on either side of each node at -r and +r
+/// (Sections 4.1, 4.8). IIIA would put two stress-points on the same spot in 1D and throws.
 template <int Dim>
 std::vector<Vec<Dim>> outside_stress_point_signs(OutsideConfiguration config) {
   static_assert(Dim >= 1 && Dim <= 3, "Dim must be 1, 2 or 3");
@@ -276,10 +280,10 @@ std::vector<Vec<Dim>> outside_stress_point_signs(OutsideConfiguration config) {
 /// works too). Stress-points are numbered quad by quad (x index fastest, as the nodes), then in the
 /// order of inside_stress_point_offsets.
 ///
-/// Mass (L1645): each stress-point gets the mass of an interior node, rho_0 dx^Dim (Eqs. (4.21)-
-/// (4.22)), divided by the number of stress-points per quad. The boundary node masses are not
-/// used, and the thesis notes that the stress-point total is then not exactly the node total,
-/// Eq. (4.139). (For one rectangular node-centred block with the Section 4.2.1 edge/corner
+/// Mass (Section 4.8.4): each stress-point gets the mass of an interior node, rho_0 dx^Dim
+/// (Eqs. (4.21)-(4.22)), divided by the number of stress-points per quad. The boundary node masses
+/// are not used, and the thesis notes that the stress-point total is then not exactly the node
+/// total, Eq. (4.139). (For one rectangular node-centred block with the Section 4.2.1 edge/corner
 /// fractions the two totals happen to coincide, both being rho_0 times the block's area; they
 /// differ without those fractions, for cell-centred blocks and for blocks that share boundaries.)
 /// Density rho_0, zero velocity, stress and plastic strain, owner = -1.
@@ -332,9 +336,9 @@ StressPointSet<Dim, MemorySpace> make_inside_stress_points(const LatticeBlock<Di
 /// (any memory space), at node position + (sx r, sy r), r = l dx, Eq. (4.138). Stress-points are
 /// numbered node by node, stress-point k of node i at index i n_sp + k.
 ///
-/// Mass (L1645-1651): owner mass / n_sp, so the stress-point total equals the node total exactly,
-/// Eq. (4.139). Density: the owner's. Velocity: the owner's (as for the two stress-points of a node
-/// in the 1D method, L1555). Stress and plastic strain zero, owner = node index.
+/// Mass (Section 4.8.4): owner mass / n_sp, so the stress-point total equals the node total
+/// exactly, Eq. (4.139). Density: the owner's. Velocity: the owner's (as for the two stress-points
+/// of a node in the 1D method, Section 4.8). Stress and plastic strain zero, owner = node index.
 template <int Dim, class MemorySpace = DefaultMemorySpace, class NodeMemorySpace>
 StressPointSet<Dim, MemorySpace> make_outside_stress_points(const NodeSet<Dim, NodeMemorySpace>& nodes, Real dx,
                                                             OutsideConfiguration config,

@@ -4,10 +4,10 @@
 // Convention: the material lies on the LEFT of each segment a -> b (left normal (-t_y, t_x)). A
 // floor along +x is [[0, 0], [L, 0]]; a left wall with the floor, [[0, H], [0, 0], [L, 0]].
 //
-// Dummy nodes (Section 4.4.1, L1268): the points of the node lattice (spacing dx, aligned with the
-// first block's nodes) that lie behind the walls, within `layers` x dx of them. With a
-// cell-centred block whose face lies on the wall this gives the thesis's three layers, the first
-// dx behind the outermost nodes (at dx/2, 3dx/2, 5dx/2 from the wall); with a node-centred block
+// Dummy nodes (Section 4.4, Figure 4.6): the points of the node lattice (spacing dx, aligned with
+// the first block's nodes) that lie behind the walls, within `layers` x dx of them. With a
+// cell-centred block whose face lies on the wall this gives the thesis's three layers, the first dx
+// behind the outermost nodes (at dx/2, 3dx/2, 5dx/2 from the wall); with a node-centred block
 // (nodes on the wall) the layers sit at dx, 2dx, 3dx. Behind a concave corner the region within
 // layers x dx of the corner point is filled, which covers every kernel support that reaches past
 // the corner as long as 2h <= layers x dx.

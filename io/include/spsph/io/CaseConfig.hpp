@@ -83,7 +83,7 @@ struct ProbeConfig {
 struct ArtificialStressConfig {
   bool enabled = false;
   double epsilon = 0.5;   // epsilon [-]; Bui et al. 2008 / the thesis: 0.5
-  double exponent = 2.5;  // n [-] (L1413)
+  double exponent = 2.5;  // n [-] (Section 4.5.3)
 };
 
 /// Xu & Yu (2018) particle shifting with free-surface detection, Eqs. (4.91)-(4.97) (2D).
@@ -109,7 +109,7 @@ struct MethodConfig {
   ParticleShiftingConfig particle_shifting;
 };
 
-/// A rigid no-slip wall of dummy nodes (Section 4.4.1): a 2D polyline with the material on the
+/// A rigid no-slip wall of dummy nodes (Section 4.4): a 2D polyline with the material on the
 /// left of each segment (a floor along +x: [[0, 0], [L, 0]]).
 struct WallConfig {
   std::string name;

@@ -56,7 +56,7 @@ struct DruckerPrager {
   LinearElastic elastic;
   Real cohesion = 0;         ///< c_oh [Pa]
   Real friction_angle = 0;   ///< phi [rad]
-  Real dilatancy_angle = 0;  ///< psi [rad]; the thesis uses 0 (L844)
+  Real dilatancy_angle = 0;  ///< psi [rad]; the thesis uses 0 (Section 3.3.2)
   /// A stress counts as on the yield surface when f >= -surface_tolerance * (sqrt(J2) + alpha_phi|I1|
   /// + k_c): rounding after the stress return leaves |f| at that level, and such a stress must still
   /// flow plastically rather than drift off the surface elastically.

@@ -59,10 +59,10 @@ struct LinearElastic {
 
   /// The material speed of sound c of the Courant condition, Eq. (4.117), and of the artificial
   /// viscosity, Eq. (4.72): c = sqrt(E / rho). This is the value the thesis uses wherever it states
-  /// one: c_s = sqrt(E/rho) = 200 m/s for E = 8e7 Pa, rho = 2000 (thesis L1937), and c_s = 5053.02 m/s
-  /// for the steel bar, E = 200 GPa, rho = 7833 (L1820). (The plane-strain P-wave speed
-  /// sqrt((K + 4G/3) / rho) is larger, 232 m/s for nu = 0.3; cases that quote a different c, e.g.
-  /// c = 600 m/s for Bui's AV, set it explicitly.)
+  /// one: c_s = sqrt(E/rho) = 200 m/s for E = 8e7 Pa, rho = 2000 (thesis Section 5.4), and
+  /// c_s = 5053.02 m/s for the steel bar, E = 200 GPa, rho = 7833 (Section 5.2). (The plane-strain
+  /// P-wave speed sqrt((K + 4G/3) / rho) is larger, 232 m/s for nu = 0.3; cases that quote a
+  /// different c, e.g. c = 600 m/s for Bui's AV, set it explicitly.)
   KOKKOS_INLINE_FUNCTION Real sound_speed(Real density) const { return math::sqrt(young_modulus / density); }
 
   /// D^e : eps_dot = 2 G eps_dot + lambda tr(eps_dot) I, Eqs. (3.20) and (3.48). With
