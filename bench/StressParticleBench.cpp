@@ -107,8 +107,9 @@ spsph::StressPointSet<D, MS> make_stress_points(std::int64_t config, const spsph
   return points;
 }
 
-/// List entries of the three neighbour lists the Stress-Particle solver builds (it does not expose
-/// them), counted on a separate build before the solver exists.
+/// List entries of the three neighbour lists a Stress-Particle phase builds (it does not expose the
+/// node -> node one), within the kernel support, counted on a separate build before the solver
+/// exists.
 double stress_particle_pairs(const spsph::NodeSet<D, MS>& nodes, const spsph::StressPointSet<D, MS>& points,
                              double radius) {
   const auto node_to_points = spsph::find_neighbours(Exec(), nodes.position, points.position, radius);

@@ -64,7 +64,8 @@ MethodConfig read_method(Section& top) {
   m.h_over_dx = s.number("h_over_dx", m.h_over_dx);
   if (const auto d = s.choice("density", kDensityModeNames)) m.density = *d;
   m.cspm = s.boolean("cspm", m.cspm);
-  // Stress-Particle SPH holds positions fixed so far: that is its default (and only) choice.
+  // Stress-Particle SPH keeps positions fixed unless the case moves them (the small-displacement
+  // cases of Chapter 5 are its default).
   if (m.method == Method::StressParticleSph) m.update_positions = false;
   m.update_positions = s.boolean("update_positions", m.update_positions);
   m.xsph_epsilon = s.number("xsph_epsilon", m.xsph_epsilon);
