@@ -5,6 +5,8 @@
 //   BM_DensityAndGradient a representative pair loop: density summation + velocity gradient
 // Counters: particles_per_s and pairs_per_s (rates over the benchmark's wall time).
 
+#include "reference/UnfusedVelocityGradient.hpp"
+
 #include <spsph/core/Lattice.hpp>
 #include <spsph/core/SmoothingKernel.hpp>
 #include <spsph/kernels/DensitySummation.hpp>

@@ -75,8 +75,9 @@ void BM_StandardSphStagePairLoop(benchmark::State& state) {
   spsph::PairKernelCache<D, MS> pairs;
   spsph::update_pair_kernel_cache(Exec(), list, nodes.position, nodes.position, w, pairs);
   for (auto _ : state) {
-    spsph::compute_standard_sph_rates(Exec(), list, pairs, nodes.velocity, nodes.mass, nodes.density, stress, params,
-                                      no_cspm, grad, acc);
+    spsph::compute_standard_sph_rates(Exec(), list, pairs,
+                                      spsph::moving_particles(nodes.velocity, nodes.mass, nodes.density), stress,
+                                      params, no_cspm, spsph::node_rates(grad, acc));
     Exec().fence();
   }
   state.counters["pairs_per_s"] =

@@ -1,5 +1,5 @@
-# spsph::solver — time integration of the SPH methods (header templates) and, in src/, the case
-# runner that builds a solver from a case file and writes its output.
+# spsph::solver — the phases and the simulation that integrates them (header templates) and, in
+# src/, the driver that builds a simulation from a case file and writes its output.
 file(GLOB spsph_solver_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 if(spsph_solver_sources)
   add_library(spsph_solver STATIC ${spsph_solver_sources})

@@ -7,6 +7,7 @@
 // the Shepard value; the dispatcher runs the method it is given.
 
 #include "TestCommon.hpp"
+#include "reference/DirectInterpolation.hpp"
 
 #include <spsph/core/Lattice.hpp>
 #include <spsph/core/SmoothingKernel.hpp>
@@ -14,7 +15,6 @@
 #include <spsph/kernels/AverageInterpolation.hpp>
 #include <spsph/kernels/MlsInterpolation.hpp>
 #include <spsph/kernels/NeighbourList.hpp>
-#include <spsph/kernels/NodeStressPointInterpolation.hpp>
 #include <spsph/kernels/ShepardInterpolation.hpp>
 
 #include <Eigen/Dense>

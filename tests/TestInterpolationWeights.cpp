@@ -10,14 +10,14 @@
 
 #include "BarAnalytic.hpp"
 #include "TestCommon.hpp"
+#include "reference/StressParticleReferenceRates.hpp"
+#include "reference/DirectInterpolation.hpp"
 
 #include <spsph/core/Lattice.hpp>
 #include <spsph/core/SmoothingKernel.hpp>
 #include <spsph/core/StressPointLayout.hpp>
 #include <spsph/kernels/InterpolationWeights.hpp>
 #include <spsph/kernels/NeighbourList.hpp>
-#include <spsph/kernels/NodeStressPointInterpolation.hpp>
-#include <spsph/kernels/StressParticleRates.hpp>
 
 #include <algorithm>
 #include <cmath>

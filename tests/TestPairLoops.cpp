@@ -3,6 +3,7 @@
 
 #include "BruteForce.hpp"
 #include "TestCommon.hpp"
+#include "reference/UnfusedVelocityGradient.hpp"
 
 #include <spsph/core/Lattice.hpp>
 #include <spsph/core/SmoothingKernel.hpp>

@@ -13,12 +13,13 @@
 // for MLS in every configuration, and for Shepard/Average reports and bounds the leak.
 
 #include "TestCommon.hpp"
+#include "reference/UnfusedVelocityGradient.hpp"
+#include "reference/DirectInterpolation.hpp"
 
 #include <spsph/core/Lattice.hpp>
 #include <spsph/core/SmoothingKernel.hpp>
 #include <spsph/core/StressPointLayout.hpp>
 #include <spsph/kernels/CspmCorrection.hpp>
-#include <spsph/kernels/NodeStressPointInterpolation.hpp>
 #include <spsph/kernels/VelocityGradient.hpp>
 
 #include <cmath>

@@ -5,6 +5,8 @@
 
 #include "BarAnalytic.hpp"
 #include "TestCommon.hpp"
+#include "reference/UnfusedVelocityGradient.hpp"
+#include "reference/StressParticleReferenceRates.hpp"
 
 #include <spsph/core/Lattice.hpp>
 #include <spsph/core/SmoothingKernel.hpp>

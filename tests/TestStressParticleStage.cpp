@@ -15,6 +15,9 @@
 // and without constraints.
 
 #include "TestCommon.hpp"
+#include "reference/DirectInterpolation.hpp"
+#include "reference/StressParticleReferenceRates.hpp"
+#include "reference/UnfusedVelocityGradient.hpp"
 
 #include <spsph/core/Lattice.hpp>
 #include <spsph/core/Math.hpp>
@@ -26,8 +29,6 @@
 #include <spsph/kernels/InterpolationWeights.hpp>
 #include <spsph/kernels/NeighbourList.hpp>
 #include <spsph/kernels/NodeConstraints.hpp>
-#include <spsph/kernels/NodeStressPointInterpolation.hpp>
-#include <spsph/kernels/StressParticleRates.hpp>
 #include <spsph/kernels/StressParticleStage.hpp>
 #include <spsph/kernels/StressRate.hpp>
 #include <spsph/kernels/VelocityGradient.hpp>
@@ -289,13 +290,13 @@ class StressParticleStageTest : public ::testing::Test {
     Kokkos::deep_copy(plastic_rate, 7.0);
     spsph::PairKernelCache<2, MS> node_node_pairs;
     spsph::update_pair_kernel_cache(exec, s.node_to_nodes, nodes.position, nodes.position, kernel, node_node_pairs);
-    spsph::stress_particle_node_stage(exec, s.node_to_points, node_pairs, s.node_to_nodes, node_node_pairs,
-                                      nodes.velocity, nodes.mass, nodes.density, points.mass, points.density,
-                                      points.stress, constraints_for(s, c), parameters(c, material), node_stress,
-                                      acceleration);
-    spsph::stress_particle_point_stage(exec, s.point_to_nodes, point_pairs, nodes.velocity, nodes.mass, nodes.density,
-                                       points.stress, points.plastic_strain, material, stage_time, sp_velocity,
-                                       stress_rate, plastic_rate);
+    const auto node_set = spsph::moving_particles(nodes.velocity, nodes.mass, nodes.density);
+    spsph::stress_particle_node_stage(exec, s.node_to_points, node_pairs, s.node_to_nodes, node_node_pairs, node_set,
+                                      spsph::stress_carriers(points.mass, points.density, points.stress),
+                                      constraints_for(s, c), parameters(c, material), node_stress, acceleration);
+    spsph::stress_particle_point_stage(exec, s.point_to_nodes, point_pairs, node_set, points.stress,
+                                       points.plastic_strain, material, stage_time, sp_velocity, stress_rate,
+                                       plastic_rate);
     exec.fence();
     return {flatten(node_stress), flatten(acceleration), flatten(sp_velocity), flatten(stress_rate),
             flatten(plastic_rate)};

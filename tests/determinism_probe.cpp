@@ -2,6 +2,8 @@
 // ctest runs it with 1 and with 2 OpenMP threads (tests/compare_thread_counts.cmake) and requires
 // identical hashes: results must not depend on the thread count.
 
+#include "reference/UnfusedVelocityGradient.hpp"
+
 #include <spsph/core/Lattice.hpp>
 #include <spsph/core/SmoothingKernel.hpp>
 #include <spsph/kernels/DensitySummation.hpp>

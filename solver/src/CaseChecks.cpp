@@ -39,5 +39,4 @@ void check_case_supported(const io::CaseConfig& config) {
                "the inside approach puts stress-points in the quads between nodes and needs node_centred blocks");
 }
 
-
 }  // namespace spsph

@@ -1,4 +1,4 @@
-// The dummy-node walls of a case ([[wall]] polylines, Section 4.4.1): dummy lattices behind each
+// The dummy-node walls of a case ([[wall]] polylines, Section 4.4): dummy lattices behind each
 // wall, merged where walls meet, and the optional soft repulsive boundary particles.
 
 #include "CaseSetUp.hpp"
@@ -94,7 +94,8 @@ void enable_repulsion(const io::CaseConfig& config, DummyWalls<2, MS>& walls) {
   // c of Eq. (4.66): the material's sqrt(E / rho) unless given. With the AV's 600 m/s the force
   // near a wall, 0.01 c^2 / r ~ 1e5 m/s^2 at r = dx/2, launches the nodes of the bottom row.
   if (repulsive_c == 0) repulsive_c = make_elastic(config.material).sound_speed(config.material.density);
-  if (!repulsive.empty()) walls.enable_repulsive_force(Exec(), repulsive, repulsive_c, config.dx, smoothing_length(config));
+  if (!repulsive.empty())
+    walls.enable_repulsive_force(Exec(), repulsive, repulsive_c, config.dx, smoothing_length(config));
 }
 
 }  // namespace

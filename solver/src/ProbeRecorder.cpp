@@ -79,7 +79,6 @@ std::pair<int, double> nearest_particle(const HostPositions& x, const io::Vec3& 
   return {best, std::sqrt(best_r2)};
 }
 
-
 IndexField<MS> to_device(const std::vector<int>& v, const char* label) {
   IndexField<MS> d(std::string(label), v.size());
   const auto h = Kokkos::create_mirror_view(d);

@@ -46,7 +46,7 @@ class ProbeRecorder {
   void add_to(io::RunSummary& summary, const io::CaseConfig& config) const;
 
  private:
-  struct Group {  // the probes of one particle set, gathered together on the device
+  struct Group {                    // the probes of one particle set, gathered together on the device
     std::vector<std::size_t> slot;  // column of each in the CSV row
     IndexField<MS> particle, code;
     Kokkos::View<double*, MS> values;

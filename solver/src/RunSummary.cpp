@@ -69,8 +69,7 @@ io::RunSummary run_summary(const io::CaseConfig& config, Simulation<Dim, MS>& si
   summary.steps = simulation.steps();
   summary.final_time = simulation.time();
   summary.wall_seconds = wall_seconds;
-  summary.node_steps_per_s =
-      wall_seconds > 0 ? static_cast<double>(nodes) * simulation.steps() / wall_seconds : 0;
+  summary.node_steps_per_s = wall_seconds > 0 ? static_cast<double>(nodes) * simulation.steps() / wall_seconds : 0;
   summary.extra_strings = {{"method", io::to_string(config.method.method)},
                            {"material", io::to_string(config.material.model)},
                            {"kernel", config.method.kernel},

@@ -6,7 +6,7 @@
 // over the N_i source neighbours j of target i inside its domain of influence, i.e. those with
 // W(r_ij) > 0 (r_ij below the kernel's support radius; pairs the neighbour list holds at or beyond
 // it, e.g. at exactly r = radius or from a list built with a skin, are skipped). No distance
-// weighting: the thesis calls it the least accurate of the methods (L1569). It reproduces constant
+// weighting: the thesis calls it the least accurate of the methods (Section 4.8.1). It reproduces constant
 // fields exactly, linear fields only where the neighbours' centroid coincides with the target.
 // Same signature as shepard_interpolate so the methods are interchangeable; source mass and
 // density are not used. A target with no neighbour gets zero.

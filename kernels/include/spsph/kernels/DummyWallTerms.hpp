@@ -1,5 +1,5 @@
 #pragma once
-// Rigid no-slip walls made of dummy nodes (Section 4.4.1): the pair terms between material
+// Rigid no-slip walls made of dummy nodes (Section 4.4): the pair terms between material
 // particles (targets) and the dummy nodes behind a wall.
 //
 // A dummy node B takes its velocity and stress from the interior particle A it interacts with
@@ -26,7 +26,20 @@
 
 namespace spsph {
 
-/// Dummy pairs of one target set (nodes or stress-points), refreshed once per step.
+template <int Dim, class MemorySpace>
+struct DummyWallPairs;
+
+template <int Dim, class MemorySpace>
+KOKKOS_INLINE_FUNCTION void accumulate_dummy_wall_pairs(const DummyWallPairs<Dim, MemorySpace>& walls,
+                                                        const MomentumParameters<Dim>& params, int i,
+                                                        const Real (&si)[Dim][Dim], Real rho_i, const Vec<Dim>& u_i,
+                                                        Real (&acc)[Dim], Real (&grad)[Dim][Dim]);
+template <int Dim, class MemorySpace>
+KOKKOS_INLINE_FUNCTION void accumulate_dummy_velocity_gradient(const DummyWallPairs<Dim, MemorySpace>& walls, int j,
+                                                               const Real (&u_j)[Dim], Real (&grad)[Dim][Dim]);
+
+/// Dummy pairs of one target set (nodes or stress-points), refreshed once per step; the boundary
+/// policy (BoundaryPolicy.hpp) of the rigid no-slip walls.
 template <int Dim, class MemorySpace>
 struct DummyWallPairs {
   bool active = false;                            // false: no walls; the loops skip all of this
@@ -35,6 +48,23 @@ struct DummyWallPairs {
   ScalarField<MemorySpace> target_wall_distance;  // d_A of every target
   ScalarField<MemorySpace> dummy_mass, dummy_density, dummy_wall_distance;
   Real beta_max = 1.5;
+
+  KOKKOS_INLINE_FUNCTION void node_terms(const MomentumParameters<Dim>& params, int i, const Real (&si)[Dim][Dim],
+                                         Real rho_i, const Vec<Dim>& u_i, Real (&acc)[Dim],
+                                         Real (&grad)[Dim][Dim]) const {
+    if (active) accumulate_dummy_wall_pairs<Dim>(*this, params, i, si, rho_i, u_i, acc, grad);
+  }
+  /// Stress-Particle SPH node: sigma_B = sigma_i (the node's interpolated stress), symmetric form
+  /// with AV; the velocity gradient lives on the stress-points.
+  KOKKOS_INLINE_FUNCTION void node_momentum(const MomentumParameters<Dim>& params, int i, const Real (&si)[Dim][Dim],
+                                            Real rho_i, const Vec<Dim>& u_i, Real (&acc)[Dim]) const {
+    if (!active) return;
+    Real unused[Dim][Dim] = {};
+    accumulate_dummy_wall_pairs<Dim>(*this, params, i, si, rho_i, u_i, acc, unused);
+  }
+  KOKKOS_INLINE_FUNCTION void point_velocity_gradient(int j, const Real (&u_j)[Dim], Real (&grad)[Dim][Dim]) const {
+    if (active) accumulate_dummy_velocity_gradient<Dim>(*this, j, u_j, grad);
+  }
 };
 
 /// 1 - beta of Eq. (4.63): u_B = (1 - beta) u_A for a wall at rest.
@@ -118,19 +148,6 @@ KOKKOS_INLINE_FUNCTION void accumulate_dummy_velocity_gradient(const DummyWallPa
       for (int c = 0; c < Dim; ++c) grad[a][c] += du * walls.pairs.grad_w(k, c);
     }
   }
-}
-
-/// Stress-Particle SPH, node i: adds the dummy pairs to its acceleration, sigma_B = sigma_i (the
-/// node's interpolated stress), symmetric form with AV.
-template <int Dim, class MemorySpace, class VelocityView>
-KOKKOS_INLINE_FUNCTION void accumulate_dummy_wall_momentum(const DummyWallPairs<Dim, MemorySpace>& walls,
-                                                           const MomentumParameters<Dim>& params, int i,
-                                                           const Real (&si)[Dim][Dim], Real rho_i,
-                                                           const VelocityView& velocity, Real (&acc)[Dim]) {
-  Vec<Dim> u_i;
-  for (int d = 0; d < Dim; ++d) u_i[d] = velocity(i, d);
-  Real unused[Dim][Dim] = {};
-  accumulate_dummy_wall_pairs<Dim>(walls, params, i, si, rho_i, u_i, acc, unused);
 }
 
 }  // namespace spsph

@@ -7,15 +7,16 @@
 // with weights phi that depend on the geometry only: Average (1 / N over the neighbours with
 // W > 0, Eqs. (4.123)-(4.124)), SPH-CSPM / Shepard (V_j W_ij / sum V W, Eqs. (4.125)-(4.126)),
 // linear MLS (w_j p_0^T M^-1 p_j, the shape functions of Eqs. (4.127)-(4.137), with the Shepard
-// fallback of MlsInterpolation.hpp), and the owner average of Dyka's 1D scheme. While positions are
-// fixed, a solver computes phi once and every RK4 stage only streams it (apply_interpolation_weights,
-// or fused into the stage loops of StressParticleStage.hpp). Tests check phi against the direct
+// fallback of MlsInterpolation.hpp), and the owner average of Dyka's 1D scheme. Positions change only
+// between steps, so a phase computes phi once per step (once at all with fixed positions) and every
+// RK4 stage only streams it (apply_interpolation_weights, or fused into the stage loops of
+// StressParticleStage.hpp). Tests check phi against the direct
 // kernels (TestInterpolationWeights).
 
 #include <spsph/core/Types.hpp>
+#include <spsph/kernels/InterpolationMethod.hpp>
 #include <spsph/kernels/MlsInterpolation.hpp>
 #include <spsph/kernels/NeighbourList.hpp>
-#include <spsph/kernels/NodeStressPointInterpolation.hpp>
 #include <spsph/kernels/ShepardInterpolation.hpp>
 
 #include <Eigen/Dense>

@@ -1,9 +1,8 @@
 #pragma once
-// Nodes without stress-point neighbours (inside approach, thesis L1990): once the flow pulls a node
-// away from every stress-point, nothing acts on it but gravity, and it travels on alone. The thesis's
-// remedy, kept for all its later inside-approach runs, assigns such isolated nodes zero velocity.
-// A node is isolated when its transfer weights from the stress-points sum to zero (no stress-point
-// with W > 0 within the support).
+// Nodes without stress-point neighbours (inside approach, thesis Section 5.5.1, Figure 5.20): once the flow pulls a
+// node away from every stress-point, nothing acts on it but gravity, and it travels on alone. The thesis's remedy, kept
+// for all its later inside-approach runs, assigns such isolated nodes zero velocity. A node is isolated when its
+// transfer weights from the stress-points sum to zero (no stress-point with W > 0 within the support).
 
 #include <spsph/core/Types.hpp>
 #include <spsph/kernels/InterpolationWeights.hpp>

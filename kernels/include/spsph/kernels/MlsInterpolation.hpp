@@ -1,6 +1,6 @@
 #pragma once
 // Node <-> stress-point interpolation by linear moving least squares (the "MLS" method,
-// Eqs. (4.127)-(4.137), thesis Section 4.8.3, L1583-1621).
+// Eqs. (4.127)-(4.137), thesis Section 4.8.3).
 //
 // For target i the field is fitted locally as f(x) ~ a + b . (x - x_i) by minimising the weighted
 // residual, Eq. (4.129),
@@ -8,7 +8,7 @@
 //   R(a, b) = sum_j w_ij (a + b . (x_j - x_i) - f_j)^2,   w_ij = W(r_ij),
 //
 // over the source neighbours j with W(r_ij) > 0; the weight is the SPH kernel itself, without a
-// volume factor (L1597: "the MLS weight function is defined to be the same as the SPH kernel
+// volume factor (Section 4.8.3, below Eq. (4.129): "the MLS weight function is defined to be the same as the SPH kernel
 // function"). The interpolated value is f(x_i) = a. Setting dR/da = dR/db = 0, Eq. (4.130), gives
 // the (Dim+1) x (Dim+1) normal equations M [a; b] = r with the moment matrix M = sum_j w p_j p_j^T
 // and r = sum_j w p_j f_j, p_j = (1, x_j - x_i); eliminating b from them is exactly the closed form
@@ -23,7 +23,7 @@
 // pure gather over its neighbour list: no atomics, deterministic for any thread count. Linear fields
 // are reproduced to round-off wherever M is regular, including at boundaries and corners.
 //
-// Safeguard. The thesis notes (L1623, after Eq. (4.137)) that where the neighbourhood is truncated,
+// Safeguard. The thesis notes (Section 4.8.3, after Eq. (4.137)) that where the neighbourhood is truncated,
 // at material boundaries, the moment tensors can become singular, and adapts them there with
 // reflections of the internal particles (Sanchez and Randles, 2012). That reflection procedure is not
 // implemented here. Instead, when fewer than Dim + 1 neighbours have w > 0, or when

@@ -1,6 +1,6 @@
 #pragma once
 // Per-pair kernel data of a neighbour list: x_ij and grad_i W_ij for every pair k, in list order.
-// Positions change once per step and every RK4 stage sums over the same pairs, so a solver fills
+// Positions change once per step and every RK4 stage sums over the same pairs, so a phase fills
 // this once per step and its four stage loops stream it instead of re-gathering positions and
 // re-evaluating the kernel (a square root, a branch and a division per pair).
 

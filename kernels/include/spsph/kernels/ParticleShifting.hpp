@@ -54,7 +54,7 @@ struct ParticleShiftingParameters {
   bool corrected_gradient = true;  // renormalise the Taylor gradients (exact for linear fields)
 };
 
-/// Per-node shift and variable increments, kept by a solver between steps (resize reallocates only
+/// Per-node shift and variable increments, kept by a phase between steps (resize reallocates only
 /// when the node count changes).
 template <int Dim, class MemorySpace>
 struct ParticleShiftingScratch {

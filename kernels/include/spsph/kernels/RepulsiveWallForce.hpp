@@ -1,5 +1,5 @@
 #pragma once
-// Soft repulsive boundary force (Liu, Shao & Chang 2012; thesis Eqs. (4.65)-(4.69), L1293-1311):
+// Soft repulsive boundary force (Liu, Shao & Chang 2012; thesis Section 4.4, Eqs. (4.65)-(4.69), Figure 4.6b):
 // boundary particles on the wall surface, dx/2 apart, push every node within 1.5 dx away:
 //
 //   F_i = sum_j 0.01 c^2 chi(r) f(gamma) x_ij / r^2,   chi = 1 - r / (1.5 dx) (r < 1.5 dx),
@@ -7,7 +7,7 @@
 //
 // an acceleration [m/s^2] added to the node momentum (4.65); c is the numerical sound speed. The
 // boundary particles take no part in any gradient. Optional (case key wall.repulsive_force): the
-// thesis needs it for the inside approach (Sections 4.8.6, 5.5) and drops it in Chapter 6 (L2111).
+// thesis needs it for the inside approach (Sections 4.8.6, 5.5) and drops it in Chapter 6 (Section 6.2).
 
 #include <spsph/core/Math.hpp>
 #include <spsph/core/Types.hpp>

@@ -6,26 +6,30 @@
 // are the same device functions as in VelocityGradient.hpp and MomentumRate.hpp. Pair geometry and
 // kernel gradients come from a PairKernelCache filled once per step.
 
-#include <spsph/kernels/DummyWallTerms.hpp>
+#include <spsph/kernels/BoundaryPolicy.hpp>
 #include <spsph/kernels/MomentumRate.hpp>
 #include <spsph/kernels/PairKernelCache.hpp>
+#include <spsph/kernels/ParticleViews.hpp>
 #include <spsph/kernels/VelocityGradient.hpp>
 
 namespace spsph {
 
-template <class ExecSpace, int Dim, class MemorySpace, class StressView>
+/// `nodes`: the stage velocity, mass and density; `stress` the stage stress; `rates` receives the
+/// velocity gradient and acceleration; `boundary` adds its terms per node (BoundaryPolicy.hpp).
+template <class ExecSpace, int Dim, class MemorySpace, class StressView, class Boundary = NoBoundary<Dim>>
 void compute_standard_sph_rates(const ExecSpace& exec, const NeighbourList<MemorySpace>& list,
                                 const PairKernelCache<Dim, MemorySpace>& pairs,
-                                const VectorField<Dim, MemorySpace>& velocity,
-                                const nondeduced_t<ScalarField<MemorySpace>>& mass,
-                                const nondeduced_t<ScalarField<MemorySpace>>& density, const StressView& stress,
+                                const MovingParticles<Dim, MemorySpace>& nodes, const StressView& stress,
                                 const MomentumParameters<Dim>& params,
                                 const nondeduced_t<TensorField<Dim, MemorySpace>>& cspm_correction,
-                                const nondeduced_t<TensorField<Dim, MemorySpace>>& velocity_gradient,
-                                const nondeduced_t<VectorField<Dim, MemorySpace>>& acceleration,
-                                const DummyWallPairs<Dim, MemorySpace>& walls = DummyWallPairs<Dim, MemorySpace>{}) {
-  MomentumParameters<Dim> wall_params = params;  // dummy pairs: symmetric form (sigma_B = sigma_i)
+                                const NodeRates<Dim, MemorySpace>& rates, const Boundary& boundary = Boundary{}) {
+  MomentumParameters<Dim> wall_params = params;  // boundary pairs: symmetric form (sigma_B = sigma_i)
   wall_params.cspm = false;
+  const auto velocity = nodes.velocity;
+  const auto mass = nodes.mass;
+  const auto density = nodes.density;
+  const auto velocity_gradient = rates.velocity_gradient;
+  const auto acceleration = rates.acceleration;
   Kokkos::parallel_for(
       "spsph::standard_sph_rates", Kokkos::RangePolicy<ExecSpace>(exec, 0, list.num_targets()),
       KOKKOS_LAMBDA(const int i) {
@@ -55,11 +59,9 @@ void compute_standard_sph_rates(const ExecSpace& exec, const NeighbourList<Memor
           load_stress_matrix<Dim>(stress, j, sj);
           accumulate_momentum_pair<Dim>(params, si, sj, rho_i, rho_j, m_j, uij, xij, r2, dw, dwc, acc);
         }
-        if (walls.active) {
-          Vec<Dim> ui;
-          for (int d = 0; d < Dim; ++d) ui[d] = velocity(i, d);
-          accumulate_dummy_wall_pairs<Dim>(walls, wall_params, i, si, rho_i, ui, acc, grad);
-        }
+        Vec<Dim> ui;
+        for (int d = 0; d < Dim; ++d) ui[d] = velocity(i, d);
+        boundary.node_terms(wall_params, i, si, rho_i, ui, acc, grad);
         finish_acceleration<Dim>(params, velocity, i, acc);
         for (int a = 0; a < Dim; ++a) {
           acceleration(i, a) = acc[a];

@@ -1,6 +1,6 @@
 #pragma once
 // The two loops of one Stress-Particle SPH RK4 stage (Section 4.9), each fusing a transfer with the
-// rates that consume it, over pair data cached once while positions are fixed:
+// rates that consume it, over pair data cached once per step (positions change only between steps):
 //
 //   stress_particle_node_stage  (per node i, over its stress-point neighbours j)
 //     sigma_i = sum phi_ij sigma_j                         transfer, Eqs. (4.124)-(4.137)
@@ -18,14 +18,14 @@
 // (ShepardInterpolation, StressParticleRates, VelocityGradient, StressRate), which TestStressParticleStage
 // compares against.
 
+#include <spsph/kernels/BoundaryPolicy.hpp>
 #include <spsph/kernels/CspmCorrection.hpp>
-#include <spsph/kernels/DummyWallTerms.hpp>
 #include <spsph/kernels/InterpolationWeights.hpp>
 #include <spsph/kernels/MomentumRate.hpp>
 #include <spsph/kernels/NeighbourList.hpp>
 #include <spsph/kernels/NodeConstraints.hpp>
 #include <spsph/kernels/PairKernelCache.hpp>
-#include <spsph/kernels/StressParticleRates.hpp>
+#include <spsph/kernels/ParticleViews.hpp>
 #include <spsph/kernels/StressRate.hpp>
 #include <spsph/kernels/VelocityGradient.hpp>
 
@@ -129,14 +129,30 @@ void refresh_transfer_pairs(const ExecSpace& exec, InterpolationMethod method, c
       });
 }
 
-template <class ExecSpace, int Dim, class MemorySpace, class Kernel>
-TransferPairCache<Dim, MemorySpace> make_transfer_pair_cache(
-    const ExecSpace& exec, const NeighbourList<MemorySpace>& list, const VectorField<Dim, MemorySpace>& target_position,
-    const nondeduced_t<VectorField<Dim, MemorySpace>>& source_position, const Kernel& kernel,
-    const InterpolationWeights<MemorySpace>& phi, const nondeduced_t<TensorField<Dim, MemorySpace>>& cspm_correction) {
-  TransferPairCache<Dim, MemorySpace> cache;
-  update_transfer_pair_cache(exec, list, target_position, source_position, kernel, phi, cspm_correction, cache);
-  return cache;
+/// Artificial viscosity (Eqs. (4.71)-(4.73)) between node i and its node neighbours, which carry
+/// the velocity, over the pair kernel data of the node -> node list; `viscosity_only` has the AV
+/// constants (its stress terms see zero stresses).
+template <int Dim, class List, class Pairs, class Velocities, class Scalars>
+KOKKOS_INLINE_FUNCTION void accumulate_node_viscosity(const MomentumParameters<Dim>& viscosity_only,
+                                                      const List& to_nodes, const Pairs& pairs,
+                                                      const Velocities& node_velocity, const Scalars& node_mass,
+                                                      const Scalars& node_density, int i, Real (&acc)[Dim]) {
+  const Real zero[Dim][Dim] = {};
+  const Real rho_i = node_density(i);
+  for (int k = to_nodes.begin(i); k < to_nodes.end(i); ++k) {
+    const int j = to_nodes.neighbour(k);
+    if (j == i) continue;
+    Vec<Dim> uij, xij, dw;
+    Real r2 = 0;
+    for (int d = 0; d < Dim; ++d) {
+      uij[d] = node_velocity(i, d) - node_velocity(j, d);
+      xij[d] = pairs.xij(k, d);
+      dw[d] = pairs.grad_w(k, d);
+      r2 += xij[d] * xij[d];
+    }
+    accumulate_momentum_pair<Dim>(viscosity_only, zero, zero, rho_i, node_density(j), node_mass(j), uij, xij, r2, dw,
+                                  dw, acc);
+  }
 }
 
 /// Node loop of a stage: writes the transferred node stress (with the zero-stress constraints
@@ -144,20 +160,23 @@ TransferPairCache<Dim, MemorySpace> make_transfer_pair_cache(
 /// stress enters the momentum sum only through sum_j m_j grad W_ij (symmetric form) or
 /// sum_j V_j grad~W_ij (CSPM form), so it can be applied after the pass. `node_pairs` (the node ->
 /// node list's kernel data) is only read when AV is on.
-template <class ExecSpace, int Dim, class MemorySpace, class StressView>
+template <class ExecSpace, int Dim, class MemorySpace, class StressView, class Boundary = NoBoundary<Dim>>
 void stress_particle_node_stage(
     const ExecSpace& exec, const NeighbourList<MemorySpace>& to_points,
     const TransferPairCache<Dim, MemorySpace>& pairs, const NeighbourList<MemorySpace>& node_to_nodes,
-    const PairKernelCache<Dim, MemorySpace>& node_pairs, const VectorField<Dim, MemorySpace>& node_velocity,
-    const nondeduced_t<ScalarField<MemorySpace>>& node_mass, const nondeduced_t<ScalarField<MemorySpace>>& node_density,
-    const nondeduced_t<ScalarField<MemorySpace>>& sp_mass, const nondeduced_t<ScalarField<MemorySpace>>& sp_density,
-    const StressView& sp_stress, const NodeConstraints<Dim, MemorySpace>& constraints,
+    const PairKernelCache<Dim, MemorySpace>& node_pairs, const MovingParticles<Dim, MemorySpace>& nodes,
+    const StressCarriers<StressView, MemorySpace>& points, const NodeConstraints<Dim, MemorySpace>& constraints,
     const MomentumParameters<Dim>& params, const StressView& node_stress,
-    const nondeduced_t<VectorField<Dim, MemorySpace>>& acceleration,
-    const DummyWallPairs<Dim, MemorySpace>& walls = DummyWallPairs<Dim, MemorySpace>{}) {
+    const nondeduced_t<VectorField<Dim, MemorySpace>>& acceleration, const Boundary& boundary = Boundary{}) {
+  const auto node_velocity = nodes.velocity;
+  const auto node_mass = nodes.mass;
+  const auto node_density = nodes.density;
+  const auto sp_mass = points.mass;
+  const auto sp_density = points.density;
+  const auto sp_stress = points.stress;
   MomentumParameters<Dim> viscosity_only = params;  // AV alone over node-node pairs (zero stresses)
   viscosity_only.cspm = false;
-  const MomentumParameters<Dim> wall_params = viscosity_only;  // dummy pairs: symmetric form with AV
+  const MomentumParameters<Dim> wall_params = viscosity_only;  // boundary pairs: symmetric form with AV
   const bool use_av = params.av_alpha > 0 || params.av_beta > 0;
   const bool constrained = constraints.any, cspm = params.cspm;
   constexpr int ncomp = StressLayout<Dim>::count;
@@ -201,7 +220,9 @@ void stress_particle_node_stage(
         if (use_av)
           accumulate_node_viscosity<Dim>(viscosity_only, node_to_nodes, node_pairs, node_velocity, node_mass,
                                          node_density, i, acc);
-        if (walls.active) accumulate_dummy_wall_momentum<Dim>(walls, wall_params, i, si, rho_i, node_velocity, acc);
+        Vec<Dim> ui;
+        for (int d = 0; d < Dim; ++d) ui[d] = node_velocity(i, d);
+        boundary.node_momentum(wall_params, i, si, rho_i, ui, acc);
         finish_acceleration<Dim>(params, node_velocity, i, acc);
         for (int a = 0; a < Dim; ++a) acceleration(i, a) = acc[a];
       });
@@ -211,15 +232,19 @@ void stress_particle_node_stage(
 /// plastic-strain rates, in one pass over the node pairs: sum V_i (u_i - u_j) dW =
 /// sum V_i u_i dW - u_j sum V_i dW. The velocity gradient uses pairs.grad_w_cspm (the corrected
 /// gradient when the cache was built with a CSPM correction).
-template <class ExecSpace, int Dim, class MemorySpace, class Material, class StressView>
-void stress_particle_point_stage(
-    const ExecSpace& exec, const NeighbourList<MemorySpace>& to_nodes, const TransferPairCache<Dim, MemorySpace>& pairs,
-    const VectorField<Dim, MemorySpace>& node_velocity, const nondeduced_t<ScalarField<MemorySpace>>& node_mass,
-    const nondeduced_t<ScalarField<MemorySpace>>& node_density, const StressView& sp_stress,
-    const nondeduced_t<ScalarField<MemorySpace>>& sp_plastic, const Material& material, Real time,
-    const nondeduced_t<VectorField<Dim, MemorySpace>>& sp_velocity, const StressView& stress_rate,
-    const nondeduced_t<ScalarField<MemorySpace>>& plastic_strain_rate,
-    const DummyWallPairs<Dim, MemorySpace>& walls = DummyWallPairs<Dim, MemorySpace>{}) {
+template <class ExecSpace, int Dim, class MemorySpace, class Material, class StressView,
+          class Boundary = NoBoundary<Dim>>
+void stress_particle_point_stage(const ExecSpace& exec, const NeighbourList<MemorySpace>& to_nodes,
+                                 const TransferPairCache<Dim, MemorySpace>& pairs,
+                                 const MovingParticles<Dim, MemorySpace>& nodes, const StressView& sp_stress,
+                                 const nondeduced_t<ScalarField<MemorySpace>>& sp_plastic, const Material& material,
+                                 Real time, const nondeduced_t<VectorField<Dim, MemorySpace>>& sp_velocity,
+                                 const StressView& stress_rate,
+                                 const nondeduced_t<ScalarField<MemorySpace>>& plastic_strain_rate,
+                                 const Boundary& boundary = Boundary{}) {
+  const auto node_velocity = nodes.velocity;
+  const auto node_mass = nodes.mass;
+  const auto node_density = nodes.density;
   const auto phi = pairs.phi;
   const auto grad_w = pairs.grad_w_cspm;
   Kokkos::parallel_for(
@@ -244,7 +269,7 @@ void stress_particle_point_stage(
           sp_velocity(j, a) = u[a];
           for (int b = 0; b < Dim; ++b) grad[a][b] -= u[a] * sum_grad[b];
         }
-        if (walls.active) accumulate_dummy_velocity_gradient<Dim>(walls, j, u, grad);
+        boundary.point_velocity_gradient(j, u, grad);
         Real eps_p_rate = 0;
         const SymTensor rate =
             constitutive_rate<Dim>(material, load_stress<Dim>(sp_stress, j), grad, sp_plastic(j), time, eps_p_rate);

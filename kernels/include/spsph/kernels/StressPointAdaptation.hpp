@@ -1,13 +1,13 @@
 #pragma once
 // Stress-point adaptation of the outside approach (thesis Section 6.0, algorithms (B) and (C)):
-//   (B) boundary adaptation (Section 6.2.1, L2128-2136): a node that interacts with dummy nodes
+//   (B) boundary adaptation (Section 6.2.1, Figure 6.3): a node that interacts with dummy nodes
 //       (a dummy within its kernel support) and moves faster than u_tol (0.4 m/s in every Chapter 6
 //       run) has all its stress-points put on the node itself. The no-slip acts through the
 //       stress-point - dummy pairs, so without this a configuration with few stress-points near
 //       the wall (IIC) lets nodes through; the speed threshold keeps stationary regions (where it
 //       would roughen the stress) untouched.
-//   (C) isolated-node adaptation (Section 6.2.2, L2140): a node with at most two node-node
-//       interactions (the self-pair not counted; L2148's "< 2" contradicts L2140's "<= 2", we use
+//   (C) isolated-node adaptation (Section 6.2.2): a node with at most two node-node
+//       interactions (the self-pair not counted; Section 6.2.3's "< 2" contradicts Section 6.2.2's "<= 2", we use
 //       <= 2) has its stress-points put on it: grad W(0) = 0, so a lone node then feels no stress
 //       gradient instead of being flung by a single stress-point touching a dummy.
 // The condition is re-evaluated every step; offsets return once it no longer holds (follow-node).

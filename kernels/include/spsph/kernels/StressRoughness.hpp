@@ -7,7 +7,7 @@
 // with a smoothing kernel wider than the solver's (the driver uses the cubic spline with h = 1.5 dx,
 // support 3 dx). Linear MLS reproduces linear fields exactly (MlsInterpolation.hpp), also at
 // boundaries, so a smooth field such as the lithostatic sigma_yy = -rho g (H - y) scores ~0, while
-// the checkerboard "zero-energy" patterns of Standard SPH (thesis Section 5.3.1, L1849-1851) score
+// the checkerboard "zero-energy" patterns of Standard SPH (thesis Section 5.3.1, Figures 5.4-5.5) score
 // their amplitude. It measures the elastic slope's "singularities" as one number (issue 4).
 //
 // Diagnostic, run once per output: the squared deviations are summed on the host in index order,

@@ -37,7 +37,7 @@ class PhaseSimulation<Dim, ExecSpace, std::tuple<Phases...>, std::tuple<Coupling
   PhaseSimulation(Real dt, Phases... phases, Couplings... couplings)
       : clock_(dt), phases_(std::move(phases)...), couplings_(std::move(couplings)...) {}
 
-  /// Rigid walls of dummy nodes (Section 4.4.1), shared by every phase; before the first step.
+  /// Rigid walls of dummy nodes (Section 4.4), shared by every phase; before the first step.
   void set_walls(const DummyWalls<Dim, memory_space>& walls) {
     walls_ = walls;
     for_each_phase([&](auto& p) { p.attach_walls(walls_); });
@@ -95,6 +95,23 @@ class PhaseSimulation<Dim, ExecSpace, std::tuple<Phases...>, std::tuple<Coupling
   std::tuple<Phases...> phases_;
   std::tuple<Couplings...> couplings_;
   DummyWalls<Dim, memory_space> walls_;
+};
+
+/// A simulation of one phase, with the accessors every phase has at hand (the base of the
+/// StandardSphSolver and StressParticleSolver facades).
+template <int Dim, class ExecSpace, class Phase>
+class SinglePhaseSimulation : public PhaseSimulation<Dim, ExecSpace, std::tuple<Phase>> {
+ public:
+  using Base = PhaseSimulation<Dim, ExecSpace, std::tuple<Phase>>;
+  using memory_space = typename ExecSpace::memory_space;
+  using Base::Base;
+
+  Phase& soil() { return this->template phase<0>(); }
+  const Phase& soil() const { return this->template phase<0>(); }
+  const auto& nodes() const { return soil().nodes(); }
+  const auto& displacement() const { return soil().displacement(); }
+  long neighbour_list_builds() const { return soil().neighbour_list_builds(); }
+  Real sound_speed() const { return soil().sound_speed(); }
 };
 
 }  // namespace spsph

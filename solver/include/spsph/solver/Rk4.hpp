@@ -3,7 +3,7 @@
 // updates: stage states phi_s = phi^t + a_s dt k_{s-1} with a = (1/2, 1/2, 1) and the final
 // phi^{t+dt} = phi^t + dt/6 (k1 + 2 k2 + 2 k3 + k4).
 //
-// The one copy of the scheme: every phase keeps one Rk4Field per integrated quantity (velocity,
+// The one copy of the scheme: every phase keeps one rk4::Field per integrated quantity (velocity,
 // stress, plastic strain, density) and the simulation (PhaseSimulation.hpp) walks the stages.
 
 #include <spsph/core/Types.hpp>

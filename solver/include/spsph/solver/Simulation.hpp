@@ -1,7 +1,7 @@
 #pragma once
 // What the driver sees of a simulation: a list of phases behind PhaseOutput, the walls, and the
-// clock. Whatever the methods, materials and kernels of the phases, the driver (solver/src/Run*.cpp)
-// steps it and reads it through this interface only.
+// clock. Whatever the methods, materials and kernels of the phases, the driver (solver/src/RunLoop.cpp and the output
+// files of RunOutput.hpp) steps it and reads it through this interface only.
 
 #include <spsph/solver/DummyWalls.hpp>
 #include <spsph/solver/PhaseOutput.hpp>

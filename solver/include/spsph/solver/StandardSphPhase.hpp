@@ -3,10 +3,11 @@
 // (4.47)-(4.50). The simulation (PhaseSimulation.hpp) drives its RK4 stages (4.107)-(4.112) and
 // the once-per-step move (4.113)-(4.115).
 //
-// Per RK4 stage (Section 4.6 order): constraints and stress return on the stage state -> velocity
-// gradient and acceleration (stress divergence, AV, body force, damping) in one pass over the pairs
-// -> stress rate (Jaumann + material) and density rate -> stage update. CSPM matrices are computed
-// once per step (positions are fixed within a step).
+// Per RK4 stage (Section 4.6 order): velocity gradient and acceleration (stress divergence, AV,
+// boundary terms, body force, damping) in one pass over the pairs -> repulsive force, artificial
+// stress -> stress rate (Jaumann + material) and density rate -> stage update -> constraints and
+// stress return on the state it produced. Pair kernel data and CSPM matrices are refreshed once
+// per step (positions change only between steps).
 
 #include <spsph/core/NodeSet.hpp>
 #include <spsph/core/StressLayout.hpp>
@@ -26,26 +27,12 @@
 #include <spsph/solver/PhaseOutput.hpp>
 #include <spsph/solver/Rk4.hpp>
 #include <spsph/solver/SphSettings.hpp>
+#include <spsph/solver/StandardSphSettings.hpp>
 #include <spsph/solver/VerletSkin.hpp>
 
 #include <stdexcept>
 
 namespace spsph {
-
-template <int Dim>
-struct StandardSphSettings : SphSettings<Dim> {
-  bool cspm = false;
-  bool continuity_density = false;  // else constant density
-  /// Monaghan / Gray artificial stress, Eqs. (4.82)-(4.90) (2D): epsilon (0: off) and exponent n
-  /// of f_ij = W(r_ij) / W(dx), dx = lattice_spacing. Between nodes only: a dummy node mirrors its
-  /// partner's stress, and the wall already holds the material back.
-  Real artificial_stress_epsilon = 0;
-  Real artificial_stress_exponent = 2.5;
-  /// Xu & Yu (2018) particle shifting after each position update, Eqs. (4.91)-(4.97), with the
-  /// free surface found by Marrone et al. (2010) (kernels/FreeSurface.hpp); 2D.
-  bool particle_shifting = false;
-  ParticleShiftingParameters shifting{};
-};
 
 template <int Dim, class Material, class Kernel, class ExecSpace = DefaultExecSpace>
 class StandardSphPhase : public PhaseOutput<Dim, typename ExecSpace::memory_space> {
@@ -83,7 +70,7 @@ class StandardSphPhase : public PhaseOutput<Dim, typename ExecSpace::memory_spac
     velocity_gradient_ = TensorField<Dim, memory_space>("nodes.velocity_gradient", n);
     if (settings.artificial_stress_epsilon > 0) {
       if (!(settings.lattice_spacing > 0))
-        throw std::invalid_argument("StandardSphSolver: artificial stress needs lattice_spacing > 0");
+        throw std::invalid_argument("StandardSphPhase: artificial stress needs lattice_spacing > 0");
       artificial_stress_ = TensorField<Dim, memory_space>("nodes.artificial_stress", n);
     }
     if (settings.cspm) cspm_ = TensorField<Dim, memory_space>("nodes.cspm_inverse", n);
@@ -97,10 +84,10 @@ class StandardSphPhase : public PhaseOutput<Dim, typename ExecSpace::memory_spac
     apply_node_constraints(exec_, constraints_, nodes_.velocity, stress_);
   }
 
-  /// Rigid walls of dummy nodes (Section 4.4.1), before the first step.
+  /// Rigid walls of dummy nodes (Section 4.4), before the first step.
   void attach_walls(const DummyWalls<Dim, memory_space>& walls) {
     if (walls.active() && settings_.cspm)
-      throw std::invalid_argument("StandardSphSolver: dummy-node walls are not combined with CSPM");
+      throw std::invalid_argument("StandardSphPhase: dummy-node walls are not combined with CSPM");
     walls_ = walls;
     refresh_walls(true);
   }
@@ -119,13 +106,14 @@ class StandardSphPhase : public PhaseOutput<Dim, typename ExecSpace::memory_spac
     const Scalar density = settings_.continuity_density ? density_rk_.stage : nodes_.density;
     MomentumParameters<Dim> params = stage_momentum_parameters<Dim>(settings_, sound_speed_, t);
     params.cspm = settings_.cspm;
-    compute_standard_sph_rates(exec_, list_, pairs_, velocity_.stage, nodes_.mass, density, stress_rk_.stage, params,
-                               cspm_, velocity_gradient_, velocity_.rate, node_walls_);
+    compute_standard_sph_rates(exec_, list_, pairs_, moving_particles(velocity_.stage, nodes_.mass, density),
+                               stress_rk_.stage, params, cspm_, node_rates(velocity_gradient_, velocity_.rate),
+                               node_walls_);
     walls_.add_repulsion(exec_, repulsion_pairs_, nodes_.position, velocity_.rate);
     if constexpr (Dim <= 2) {  // (2D, and uniaxial in 1D)
       if (settings_.artificial_stress_epsilon > 0) {
-        compute_artificial_stress<ExecSpace, Dim, memory_space>(exec_, stress_rk_.stage, density,
-                                                                settings_.artificial_stress_epsilon, artificial_stress_);
+        compute_artificial_stress<ExecSpace, Dim, memory_space>(
+            exec_, stress_rk_.stage, density, settings_.artificial_stress_epsilon, artificial_stress_);
         add_artificial_stress_acceleration(exec_, list_, pairs_, kernel_, nodes_.mass, artificial_stress_,
                                            settings_.artificial_stress_exponent, settings_.lattice_spacing,
                                            velocity_.rate);
@@ -218,7 +206,7 @@ class StandardSphPhase : public PhaseOutput<Dim, typename ExecSpace::memory_spac
       refresh_neighbours(false);
     } else {
       (void)dt;
-      throw std::invalid_argument("StandardSphSolver: particle shifting is implemented in 2D only");
+      throw std::invalid_argument("StandardSphPhase: particle shifting is implemented in 2D only");
     }
   }
 

@@ -6,36 +6,28 @@
 #include <spsph/solver/StandardSphPhase.hpp>
 
 #include <stdexcept>
-#include <tuple>
 
 namespace spsph {
 
 template <int Dim, class Material, class Kernel, class ExecSpace = DefaultExecSpace>
 class StandardSphSolver
-    : public PhaseSimulation<Dim, ExecSpace, std::tuple<StandardSphPhase<Dim, Material, Kernel, ExecSpace>>> {
+    : public SinglePhaseSimulation<Dim, ExecSpace, StandardSphPhase<Dim, Material, Kernel, ExecSpace>> {
  public:
   using Phase = StandardSphPhase<Dim, Material, Kernel, ExecSpace>;
-  using Base = PhaseSimulation<Dim, ExecSpace, std::tuple<Phase>>;
   using memory_space = typename ExecSpace::memory_space;
 
   StandardSphSolver(NodeSet<Dim, memory_space> nodes, const Material& material, const Kernel& kernel,
                     const StandardSphSettings<Dim>& settings, NodeConstraints<Dim, memory_space> constraints)
-      : Base(settings.dt, make_phase(nodes, material, kernel, settings, constraints)) {}
+      : SinglePhaseSimulation<Dim, ExecSpace, Phase>(settings.dt,
+                                                     make_phase(nodes, material, kernel, settings, constraints)) {}
 
   /// Sets the initial stress (e.g. a geostatic state) before the first step.
-  void set_stress(const typename Phase::Stress& s) { soil().set_stress(s); }
-
-  Phase& soil() { return this->template phase<0>(); }
-  const Phase& soil() const { return this->template phase<0>(); }
-  const NodeSet<Dim, memory_space>& nodes() const { return soil().nodes(); }
-  const typename Phase::Stress& stress() const { return soil().stress(); }
-  const typename Phase::Scalar& plastic_strain() const { return soil().plastic_strain(); }
-  const typename Phase::Vector& displacement() const { return soil().displacement(); }
-  const NeighbourList<memory_space>& neighbours() const { return soil().neighbours(); }
-  long neighbour_list_builds() const { return soil().neighbour_list_builds(); }
-  const StandardSphSettings<Dim>& settings() const { return soil().settings(); }
-  long free_surface_nodes() const { return soil().free_surface_nodes(); }
-  Real sound_speed() const { return soil().sound_speed(); }
+  void set_stress(const typename Phase::Stress& s) { this->soil().set_stress(s); }
+  const typename Phase::Stress& stress() const { return this->soil().stress(); }
+  const typename Phase::Scalar& plastic_strain() const { return this->soil().plastic_strain(); }
+  const NeighbourList<memory_space>& neighbours() const { return this->soil().neighbours(); }
+  const StandardSphSettings<Dim>& settings() const { return this->soil().settings(); }
+  long free_surface_nodes() const { return this->soil().free_surface_nodes(); }
 
  private:
   static Phase make_phase(NodeSet<Dim, memory_space> nodes, const Material& material, const Kernel& kernel,

@@ -7,8 +7,8 @@
 //   2. node boundary conditions on the interpolated node stress (zero traction, symmetry);
 //   3. stress divergence on the nodes (4.152) with AV between nodes, body force, damping;
 //   4. velocity gradient on the stress-points (4.153), then Jaumann + material rate there;
-//   5. stage update of u (nodes) and sigma, eps_p (stress-points); velocity constraints and the
-//      stress return on the new stage state.
+//   5. stage update of u (nodes) and sigma, eps_p (stress-points); velocity constraints, zero velocity on
+//      isolated nodes, and the stress return on the new stage state.
 // Optional CSPM (Eqs. (4.79)-(4.81)) corrects the stress divergence on the nodes (from their
 // stress-point neighbours) and/or the velocity gradient on the stress-points (from their node
 // neighbours). The thesis corrects both (Section 5.3); measured here, correcting both makes the
@@ -29,69 +29,28 @@
 #include <spsph/core/NodeSet.hpp>
 #include <spsph/core/StressPointSet.hpp>
 #include <spsph/kernels/CspmCorrection.hpp>
+#include <spsph/kernels/InterpolationMethod.hpp>
 #include <spsph/kernels/InterpolationWeights.hpp>
 #include <spsph/kernels/IsolatedNodes.hpp>
 #include <spsph/kernels/NeighbourList.hpp>
 #include <spsph/kernels/NodeConstraints.hpp>
-#include <spsph/kernels/NodeStressPointInterpolation.hpp>
 #include <spsph/kernels/PairKernelCache.hpp>
 #include <spsph/kernels/PositionUpdate.hpp>
-#include <spsph/kernels/StressParticleRates.hpp>
 #include <spsph/kernels/StressParticleStage.hpp>
 #include <spsph/kernels/StressPointAdaptation.hpp>
 #include <spsph/kernels/StressPointMotion.hpp>
 #include <spsph/kernels/StressRate.hpp>
 #include <spsph/kernels/VelocityGradient.hpp>
 #include <spsph/solver/DummyWalls.hpp>
-#include <spsph/solver/Rk4.hpp>
 #include <spsph/solver/PhaseOutput.hpp>
+#include <spsph/solver/Rk4.hpp>
 #include <spsph/solver/SphSettings.hpp>
+#include <spsph/solver/StressParticleSettings.hpp>
 #include <spsph/solver/VerletSkin.hpp>
 
 #include <stdexcept>
 
 namespace spsph {
-
-enum class StressPointMotion {
-  Fixed,                   // positions never change
-  FollowNode,              // x_sp = x_owner + d_sp, d_sp the initial offset (outside approach)
-  InterpolatedVelocity,    // x_sp += dt (u_sp^n + u_sp^{n+1}) / 2, u_sp interpolated from the nodes
-  ConcentrationCriterion,  // InterpolatedVelocity, with a reset to the initial offsets where C_i < C_tol C_i^0
-  VelocityVector,          // 2 per node at x_i +- (r_x, r_y) along u_i, with the motion filter (2D)
-};
-
-enum class NodeStressPointTransfer {
-  Interpolation,  // Average, SPH-CSPM (Shepard) or MLS, per StressParticleSettings::interpolation
-  OwnerAverage,   // outside approach: owner's velocity, mean of owned stresses (Dyka 1995 in 1D)
-};
-
-template <int Dim>
-struct StressParticleSettings : SphSettings<Dim> {
-  StressParticleSettings() { this->update_positions = false; }  // the Chapter 5 cases stay put
-  bool cspm_divergence = false;         // CSPM-corrected stress divergence on the nodes
-  bool cspm_velocity_gradient = false;  // CSPM-corrected velocity gradient on the stress-points
-  NodeStressPointTransfer transfer = NodeStressPointTransfer::Interpolation;
-  InterpolationMethod interpolation = InterpolationMethod::Shepard;  // the thesis's default (Section 4.8.3)
-  int points_per_node = 0;                                           // OwnerAverage: stress-points per node
-  StressPointMotion point_motion = StressPointMotion::Fixed;         // must not be Fixed when nodes move
-  /// InterpolatedVelocity / ConcentrationCriterion with xsph_epsilon > 0: the stress-points move
-  /// with the XSPH velocity of the nodes, interpolated (the thesis updates "the node and
-  /// stress-point positions via the XSPH method", Fig. 5.26); false: with their own interpolated
-  /// velocity by Eq. (4.113), whatever the nodes do.
-  bool point_xsph = true;
-  /// Nodes with no stress-point neighbour get zero velocity (the inside approach's remedy for
-  /// isolated nodes, Fig. 5.20).
-  bool zero_isolated_node_velocity = true;
-  Real concentration_threshold = 0.8;  // ConcentrationCriterion: C_tol / C_i^0 (the thesis adopts 0.8)
-  // VelocityVector: offset r [m] along u (staggering fix: components below dx/5 grow by dx/3, with
-  // dx = lattice_spacing), and the motion filter: re-orient nodes that moved more than
-  // motion_filter_distance [m] over the last motion_filter_steps steps (thesis: 0.125 dx, 1000).
-  Real velocity_vector_radius = 0;
-  Real motion_filter_distance = 0;
-  int motion_filter_steps = 1;
-  /// Outside approach with moving nodes: boundary (B) and isolated-node (C) adaptation, Section 6.0.
-  StressPointAdaptation adaptation{};
-};
 
 template <int Dim, class Material, class Kernel, class ExecSpace = DefaultExecSpace>
 class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_space> {
@@ -135,10 +94,10 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
     refresh_interpolated_fields();
   }
 
-  /// Rigid walls of dummy nodes (Section 4.4.1, 4.8.6), before the first step.
+  /// Rigid walls of dummy nodes (Sections 4.4, 4.8.6), before the first step.
   void attach_walls(const DummyWalls<Dim, memory_space>& walls) {
     if (walls.active() && (settings_.cspm_divergence || settings_.cspm_velocity_gradient))
-      throw std::invalid_argument("StressParticleSolver: dummy-node walls are not combined with CSPM");
+      throw std::invalid_argument("StressParticlePhase: dummy-node walls are not combined with CSPM");
     walls_ = walls;
     refresh_walls(true);
   }
@@ -156,13 +115,13 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
   void evaluate_rates(Real t) {
     MomentumParameters<Dim> params = stage_momentum_parameters<Dim>(settings_, sound_speed_, t);
     params.cspm = settings_.cspm_divergence;
-    stress_particle_node_stage(exec_, node_to_points_, node_pairs_, node_to_nodes_, node_node_pairs_, velocity_.stage,
-                               nodes_.mass, nodes_.density, points_.mass, points_.density, stress_.stage, constraints_,
-                               params, node_stress_, velocity_.rate, node_walls_);
+    const auto nodes = moving_particles(velocity_.stage, nodes_.mass, nodes_.density);
+    stress_particle_node_stage(exec_, node_to_points_, node_pairs_, node_to_nodes_, node_node_pairs_, nodes,
+                               stress_carriers(points_.mass, points_.density, stress_.stage), constraints_, params,
+                               node_stress_, velocity_.rate, node_walls_);
     walls_.add_repulsion(exec_, repulsion_pairs_, nodes_.position, velocity_.rate);
-    stress_particle_point_stage(exec_, point_to_nodes_, point_pairs_, velocity_.stage, nodes_.mass, nodes_.density,
-                                stress_.stage, plastic_.stage, material_, t, points_.velocity, stress_.rate,
-                                plastic_.rate, point_walls_);
+    stress_particle_point_stage(exec_, point_to_nodes_, point_pairs_, nodes, stress_.stage, plastic_.stage, material_,
+                                t, points_.velocity, stress_.rate, plastic_.rate, point_walls_);
   }
 
   /// Stage update; velocity constraints, isolated nodes and the stress return on its state (at t).
@@ -223,8 +182,7 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
   Fields node_fields() const override {
     Fields f;
     f.position = nodes_.position, f.velocity = nodes_.velocity, f.displacement = displacement_;
-    f.stress = node_stress_, f.plastic_strain = node_plastic_strain_, f.mass = nodes_.mass,
-    f.density = nodes_.density;
+    f.stress = node_stress_, f.plastic_strain = node_plastic_strain_, f.mass = nodes_.mass, f.density = nodes_.density;
     return f;
   }
   Fields stress_point_fields() const override {
@@ -250,26 +208,26 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
   void check_settings() const {
     const std::size_t n = nodes_.size(), m = points_.size();
     const auto& s = settings_;
-    if (!(s.dt > 0)) throw std::invalid_argument("StressParticleSolver: dt must be > 0");
+    if (!(s.dt > 0)) throw std::invalid_argument("StressParticlePhase: dt must be > 0");
     if (s.transfer == NodeStressPointTransfer::OwnerAverage && (s.points_per_node < 1 || m != n * s.points_per_node))
-      throw std::invalid_argument("StressParticleSolver: owner averaging needs points_per_node stress-points per node");
+      throw std::invalid_argument("StressParticlePhase: owner averaging needs points_per_node stress-points per node");
     if (s.update_positions == (s.point_motion == StressPointMotion::Fixed))
       throw std::invalid_argument(
-          "StressParticleSolver: moving nodes need a stress-point motion, and fixed nodes StressPointMotion::Fixed");
+          "StressParticlePhase: moving nodes need a stress-point motion, and fixed nodes StressPointMotion::Fixed");
     if (s.point_motion == StressPointMotion::VelocityVector &&
         (Dim != 2 || m != 2 * n || !(s.velocity_vector_radius > 0) || !(s.lattice_spacing > 0) ||
          s.motion_filter_steps < 1))
       throw std::invalid_argument(
-          "StressParticleSolver: the velocity-vector approach needs 2D, two stress-points per node, r > 0, dx > 0 "
+          "StressParticlePhase: the velocity-vector approach needs 2D, two stress-points per node, r > 0, dx > 0 "
           "and motion_filter_steps >= 1");
     if (adaptation() && !s.update_positions)
-      throw std::invalid_argument("StressParticleSolver: stress-point adaptation needs moving nodes");
+      throw std::invalid_argument("StressParticlePhase: stress-point adaptation needs moving nodes");
     if (owned_motion(s.point_motion) || adaptation()) {
       auto owner = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), points_.owner);
       for (std::size_t j = 0; j < m; ++j)
         if (owner(j) < 0)
           throw std::invalid_argument(
-              "StressParticleSolver: this stress-point motion (or adaptation) needs owned (outside) stress-points");
+              "StressParticlePhase: this stress-point motion (or adaptation) needs owned (outside) stress-points");
     }
   }
 

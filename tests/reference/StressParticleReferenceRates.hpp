@@ -1,43 +1,16 @@
 #pragma once
-// Stress-Particle SPH rates (Section 4.9):
-//   nodes:         du_i/dt = sum_{j in stress-points} m_j (sigma_i / rho_i^2 + sigma_j / rho_j^2) . grad W_ij
-//                            - sum_{k in nodes} m_k Pi_ik grad W_ik + b - mu_d u_i          Eq. (4.152)
-//   stress-points: velocity gradient from the nodes, Eq. (4.153) (VelocityGradient.hpp), then the
-//                  constitutive rate (StressRate.hpp).
-// sigma_i on a node is the stress interpolated from the stress-points (Eq. (4.151)); the artificial
-// viscosity acts between nodes, which carry the velocity. Terms are the device functions of
-// MomentumRate.hpp.
+// Test reference for Stress-Particle SPH (Section 4.9): the node acceleration as its own pass,
+//   nodes: du_i/dt = sum_{j in stress-points} m_j (sigma_i / rho_i^2 + sigma_j / rho_j^2) . grad W_ij
+//                    - sum_{k in nodes} m_k Pi_ik grad W_ik + b - mu_d u_i          Eq. (4.152)
+// with sigma_i the stress interpolated from the stress-points (Eq. (4.151)), the owner-average
+// transfer as two separate loops, and a TransferPairCache built in one call. The solver uses the
+// fused loops of kernels/StressParticleStage.hpp; tests check them against these.
 
 #include <spsph/kernels/MomentumRate.hpp>
 #include <spsph/kernels/PairKernelCache.hpp>
+#include <spsph/kernels/StressParticleStage.hpp>
 
 namespace spsph {
-
-/// Artificial viscosity (Eqs. (4.71)-(4.73)) between node i and its node neighbours, which carry
-/// the velocity, over the pair kernel data of the node -> node list; `viscosity_only` has the AV
-/// constants (its stress terms see zero stresses).
-template <int Dim, class List, class Pairs, class Velocities, class Scalars>
-KOKKOS_INLINE_FUNCTION void accumulate_node_viscosity(const MomentumParameters<Dim>& viscosity_only,
-                                                      const List& to_nodes, const Pairs& pairs,
-                                                      const Velocities& node_velocity, const Scalars& node_mass,
-                                                      const Scalars& node_density, int i, Real (&acc)[Dim]) {
-  const Real zero[Dim][Dim] = {};
-  const Real rho_i = node_density(i);
-  for (int k = to_nodes.begin(i); k < to_nodes.end(i); ++k) {
-    const int j = to_nodes.neighbour(k);
-    if (j == i) continue;
-    Vec<Dim> uij, xij, dw;
-    Real r2 = 0;
-    for (int d = 0; d < Dim; ++d) {
-      uij[d] = node_velocity(i, d) - node_velocity(j, d);
-      xij[d] = pairs.xij(k, d);
-      dw[d] = pairs.grad_w(k, d);
-      r2 += xij[d] * xij[d];
-    }
-    accumulate_momentum_pair<Dim>(viscosity_only, zero, zero, rho_i, node_density(j), node_mass(j), uij, xij, r2, dw,
-                                  dw, acc);
-  }
-}
 
 /// `node_stress` holds the stress interpolated onto the nodes; `to_stress_points` lists each node's
 /// stress-point neighbours, `to_nodes` its node neighbours (only read when AV is on). With
@@ -116,6 +89,17 @@ void transfer_by_owner(const ExecSpace& exec, const IndexField<MemorySpace>& own
         for (int d = 0; d < Dim; ++d) sp_velocity(j, d) = node_velocity(owner(j), d);
       });
   average_owned(exec, points_per_node, sp_stress, node_stress);
+}
+
+/// A transfer pair cache built in one call (the solver reuses and refreshes its caches).
+template <class ExecSpace, int Dim, class MemorySpace, class Kernel>
+TransferPairCache<Dim, MemorySpace> make_transfer_pair_cache(
+    const ExecSpace& exec, const NeighbourList<MemorySpace>& list, const VectorField<Dim, MemorySpace>& target_position,
+    const nondeduced_t<VectorField<Dim, MemorySpace>>& source_position, const Kernel& kernel,
+    const InterpolationWeights<MemorySpace>& phi, const nondeduced_t<TensorField<Dim, MemorySpace>>& cspm_correction) {
+  TransferPairCache<Dim, MemorySpace> cache;
+  update_transfer_pair_cache(exec, list, target_position, source_position, kernel, phi, cspm_correction, cache);
+  return cache;
 }
 
 }  // namespace spsph

@@ -1,11 +1,11 @@
 #pragma once
-// Choice of the node <-> stress-point interpolation of Stress-Particle SPH (thesis Section 4.8):
-// Average, Eqs. (4.123)-(4.124); SPH-CSPM (Shepard), Eqs. (4.125)-(4.126), the thesis's choice; and
-// linear MLS, Eqs. (4.127)-(4.137). All three take the same arguments, so `interpolate` only
-// dispatches.
+// Test reference: the three node <-> stress-point interpolations applied directly (kernel values
+// evaluated per pair), selected by InterpolationMethod. The solver applies precomputed weights
+// (kernels/InterpolationWeights.hpp); tests check those against these.
 
 #include <spsph/core/Types.hpp>
 #include <spsph/kernels/AverageInterpolation.hpp>
+#include <spsph/kernels/InterpolationMethod.hpp>
 #include <spsph/kernels/MlsInterpolation.hpp>
 #include <spsph/kernels/NeighbourList.hpp>
 #include <spsph/kernels/ShepardInterpolation.hpp>
@@ -13,25 +13,6 @@
 #include <stdexcept>
 
 namespace spsph {
-
-enum class InterpolationMethod {
-  Average,  // average_interpolate, Eqs. (4.123)-(4.124)
-  Shepard,  // shepard_interpolate, Eqs. (4.125)-(4.126)
-  Mls,      // mls_interpolate, Eqs. (4.127)-(4.137)
-};
-
-/// "average", "shepard", "mls".
-inline const char* to_string(InterpolationMethod method) {
-  switch (method) {
-    case InterpolationMethod::Average:
-      return "average";
-    case InterpolationMethod::Shepard:
-      return "shepard";
-    case InterpolationMethod::Mls:
-      return "mls";
-  }
-  throw std::invalid_argument("unknown interpolation method");
-}
 
 /// Interpolates every component of source_field onto the targets with `method`.
 template <class ExecSpace, int Dim, class MemorySpace, class Kernel>
