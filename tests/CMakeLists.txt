@@ -5,6 +5,7 @@ include(GoogleTest)
 #   cmake --build build/openmp --target TestNeighbourList && ./build/openmp/tests/TestNeighbourList
 add_library(spsph_test_main STATIC TestMain.cpp)
 target_link_libraries(spsph_test_main PUBLIC Kokkos::kokkos GTest::gtest)
+set(spsph_whole_case_tests TestBundledCases TestCollapseCases TestStressParticleSlopes)
 file(GLOB spsph_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/Test*.cpp)
 list(REMOVE_ITEM spsph_test_sources ${CMAKE_CURRENT_SOURCE_DIR}/TestMain.cpp)
 foreach(source ${spsph_test_sources})
@@ -14,7 +15,14 @@ foreach(source ${spsph_test_sources})
   target_compile_definitions(${name} PRIVATE SPSPH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                              SPSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # PRE_TEST: listing the tests runs the binary, which a CUDA build cannot do without a GPU.
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit)
+  # Whole-case runs (bundled cases, slopes, collapses; seconds to minutes each) are `regression`,
+  # everything else `unit`: `ctest -L unit` is the fast loop.
+  if(name IN_LIST spsph_whole_case_tests)
+    set(label regression)
+  else()
+    set(label unit)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS ${label})
 endforeach()
 
 add_executable(spsph-determinism-probe determinism_probe.cpp)

@@ -5,13 +5,13 @@
 // included, also with a neighbour list that holds pairs beyond the support; the weights of every
 // method sum to one, Average and Shepard weights are non-negative, pairs with W = 0 get phi = 0, and
 // MLS weights reproduce linear fields to round-off. Owner weights reproduce transfer_by_owner
-// (StressParticleRates.hpp) on the 1D Dyka bar and on a 2D IIB layout. 1D and 2D only: the
+// (tests/reference/StressParticleReferenceRates.hpp) on the 1D Dyka bar and on a 2D IIB layout. 1D and 2D only: the
 // stress-point layouts are not defined in 3D.
 
 #include "BarAnalytic.hpp"
 #include "TestCommon.hpp"
-#include "reference/StressParticleReferenceRates.hpp"
 #include "reference/DirectInterpolation.hpp"
+#include "reference/StressParticleReferenceRates.hpp"
 
 #include <spsph/core/Lattice.hpp>
 #include <spsph/core/SmoothingKernel.hpp>

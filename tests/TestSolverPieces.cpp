@@ -2,8 +2,8 @@
 // correction, the artificial viscosity's sign, continuity density and the XSPH position update.
 
 #include "TestCommon.hpp"
-#include "reference/UnfusedVelocityGradient.hpp"
 #include "reference/UnfusedMomentumRate.hpp"
+#include "reference/UnfusedVelocityGradient.hpp"
 
 #include <spsph/core/JaumannRate.hpp>
 #include <spsph/core/Lattice.hpp>

@@ -13,8 +13,8 @@
 // for MLS in every configuration, and for Shepard/Average reports and bounds the leak.
 
 #include "TestCommon.hpp"
-#include "reference/UnfusedVelocityGradient.hpp"
 #include "reference/DirectInterpolation.hpp"
+#include "reference/UnfusedVelocityGradient.hpp"
 
 #include <spsph/core/Lattice.hpp>
 #include <spsph/core/SmoothingKernel.hpp>

@@ -5,8 +5,8 @@
 
 #include "BarAnalytic.hpp"
 #include "TestCommon.hpp"
-#include "reference/UnfusedVelocityGradient.hpp"
 #include "reference/StressParticleReferenceRates.hpp"
+#include "reference/UnfusedVelocityGradient.hpp"
 
 #include <spsph/core/Lattice.hpp>
 #include <spsph/core/SmoothingKernel.hpp>

@@ -70,7 +70,7 @@ RunResult run(const io::CaseConfig& config, const RunOptions& options) {
   std::optional<FlowTracker> flow;
   if (Dim == 2 && config.method.update_positions) flow.emplace(dir, config.dx);
   auto write_frame = [&]() {
-    simulation->phase_output(0).refresh_for_output();
+    for (std::size_t p = 0; p < simulation->phase_count(); ++p) simulation->phase_output(p).refresh_for_output();
     frames.write_frame(simulation->steps(), simulation->time(), frames_of<Dim>(*simulation));
     if (flow) flow->record_frame(simulation->time(), flatten(simulation->phase_output(0).node_fields().position));
   };

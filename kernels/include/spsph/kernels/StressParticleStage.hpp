@@ -14,9 +14,9 @@
 //     dsigma_j/dt = Jaumann + material rate, deps_p/dt     (StressRate.hpp)
 //
 // The two loops read only stage inputs, so their order does not matter; each target is a gather
-// (no atomics), so results are identical for any thread count. Same terms as the separate kernels
-// (ShepardInterpolation, StressParticleRates, VelocityGradient, StressRate), which TestStressParticleStage
-// compares against.
+// (no atomics), so results are identical for any thread count. Same terms as the unfused reference
+// loops of tests/reference/ (DirectInterpolation, StressParticleReferenceRates, UnfusedVelocityGradient)
+// and StressRate, which TestStressParticleStage compares against.
 
 #include <spsph/kernels/BoundaryPolicy.hpp>
 #include <spsph/kernels/CspmCorrection.hpp>
