@@ -84,6 +84,8 @@ void check_method(const CaseConfig& c, const Checker& check) {
   check.non_negative("method.artificial_viscosity.alpha", me.av_alpha);
   check.non_negative("method.artificial_viscosity.beta", me.av_beta);
   check.non_negative("method.artificial_viscosity.sound_speed", me.av_sound_speed);
+  if (me.method == Method::StressParticleSph && me.density == DensityMode::Continuity)
+    check.fail("method.density", "stress_particle_sph supports constant density only (as in every thesis case)");
   check_stabilisation(c, check);
 }
 

@@ -63,6 +63,9 @@ void check_probes(const CaseConfig& c, const Checker& check) {
     if (!find_name(kProbeSetNames, pr.set)) check.fail(p + ".set", expected_one_of(name_list(kProbeSetNames), pr.set));
     if (pr.set == "stress_points" && c.method.method != Method::StressParticleSph)
       check.fail(p + ".set", "stress_points exist only with method.name = stress_particle_sph");
+    const ProbeFieldName* field = find_name(kProbeFieldNames, pr.field);
+    if (pr.set == "stress_points" && field && field->nodes_only)
+      check.fail(p + ".field", "field " + in_quotes(pr.field) + " is a node quantity; use set = \"nodes\"");
     for (int d = 0; d < c.dim; ++d) check.finite(p + ".point", pr.point[d]);
   }
 }

@@ -1,5 +1,5 @@
-// The set-up checks `spsph validate` and `spsph run` share: the time step's stability and the
-// method combinations this build cannot run.
+// The set-up check `spsph validate` and `spsph run` share beyond the case file's own rules
+// (io/src/CaseSections*.cpp): the time step's stability, which needs the material's sound speed.
 
 #include "CaseSetUp.hpp"
 
@@ -22,21 +22,6 @@ double case_time_step(const io::CaseConfig& config) {
     throw CaseSetupError(msg.str());
   }
   return dt;
-}
-
-void check_case_supported(const io::CaseConfig& config) {
-  if (config.method.method != io::Method::StressParticleSph) return;
-  auto refuse = [&](const std::string& key, const std::string& problem) {
-    throw CaseSetupError(config.source + ": " + key + ": " + problem);
-  };
-  const auto& me = config.method;
-  if (me.density == io::DensityMode::Continuity)
-    refuse("method.density", "stress_particle_sph supports constant density only (as in every thesis case)");
-  if (config.stress_points.approach == io::StressPointApproach::Inside)
-    for (std::size_t b = 0; b < config.blocks.size(); ++b)
-      if (config.blocks[b].placement != io::Placement::NodeCentred)
-        refuse("block[" + std::to_string(b) + "].placement",
-               "the inside approach puts stress-points in the quads between nodes and needs node_centred blocks");
 }
 
 }  // namespace spsph

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <ostream>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -16,13 +17,10 @@ namespace spsph::setup {
 
 namespace {
 
+/// The case reader has checked the points (at least two, no repeats: CaseSectionsWalls.cpp).
 std::vector<WallSegment> segments_of(const io::CaseConfig& config, std::size_t w) {
   std::vector<std::array<Real, 2>> points(config.walls[w].points.begin(), config.walls[w].points.end());
-  try {
-    return wall_segments({points});
-  } catch (const std::invalid_argument& e) {
-    throw CaseSetupError(config.source + ": wall[" + std::to_string(w) + "]: " + e.what());
-  }
+  return wall_segments({points});
 }
 
 /// Every wall's dummy lattice, concatenated; `segments` receives all wall segments.
@@ -33,9 +31,6 @@ DummyNodeSet<2, Kokkos::HostSpace> all_dummy_nodes(const io::CaseConfig& config,
   for (std::size_t w = 0; w < config.walls.size(); ++w) {
     const auto& wc = config.walls[w];
     const auto wall = segments_of(config, w);
-    if (wc.beta_max != config.walls.front().beta_max)
-      throw CaseSetupError(config.source + ": wall[" + std::to_string(w) +
-                           "].beta_max: all walls must use the same beta_max");
     parts.push_back(make_dummy_nodes(wall, config.dx, wc.layers, origin, config.material.density));
     total += parts.back().size();
     segments.insert(segments.end(), wall.begin(), wall.end());
@@ -105,8 +100,8 @@ DummyWalls<Dim, MS> build_walls(const io::CaseConfig& config, const NodeSet<Dim,
                                 Real radius, std::ostream* log) {
   if (config.walls.empty()) return {};
   if constexpr (Dim != 2) {
-    (void)host_nodes, (void)radius, (void)log;
-    throw CaseSetupError(config.source + ": wall: dummy-node walls are implemented in 2D only");
+    (void)host_nodes, (void)radius, (void)log;  // the case reader refuses walls outside 2D
+    throw std::logic_error("build_walls: walls in " + std::to_string(Dim) + "D passed the case checks");
   } else {
     const std::array<Real, 2> origin{host_nodes.position(0, 0), host_nodes.position(0, 1)};
     std::vector<WallSegment> segments;

@@ -11,6 +11,7 @@
 #include <spsph/core/materials/PerzynaVonMises.hpp>
 #include <spsph/io/Names.hpp>
 
+#include <stdexcept>
 #include <string>
 
 namespace spsph::setup {
@@ -53,8 +54,9 @@ auto with_material_and_kernel(const io::CaseConfig& config, F&& f) {
       return with(vp);
     }
   }
-  throw CaseSetupError(std::string("material.model = \"") + io::to_string(m.model) +
-                       "\" is not available in 1D (1D bars are linear elastic, uniaxial stress)");
+  // The case reader refuses plastic models in 1D (io/src/CaseSectionsMaterial.cpp).
+  throw std::logic_error(std::string("material.model \"") + io::to_string(m.model) + "\" passed the case checks in " +
+                         std::to_string(Dim) + "D");
 }
 
 }  // namespace spsph::setup

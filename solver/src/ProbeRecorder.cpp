@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <ostream>
+#include <stdexcept>
 
 namespace spsph::setup {
 
@@ -107,13 +108,10 @@ ProbeRecorder<Dim>::ProbeRecorder(const io::CaseConfig& config, Simulation<Dim, 
   for (std::size_t p = 0; p < config.probes.size(); ++p) {
     const auto& probe = config.probes[p];
     const bool on_points = probe.set == "stress_points";
+    // The case reader has checked the field against the dimension and the set (CaseSectionsProbes.cpp).
     const int code = probe_code<Dim>(probe.field);
-    if (code < 0)
-      throw CaseSetupError("probe '" + probe.name + "': field '" + probe.field + "' is not available in " +
-                           std::to_string(Dim) + "D");
-    if (on_points && code >= ProbeDisplacement)
-      throw CaseSetupError("probe '" + probe.name + "': field '" + probe.field +
-                           "' is a node quantity; use set = \"nodes\"");
+    if (code < 0 || (on_points && code >= ProbeDisplacement))
+      throw std::logic_error("probe '" + probe.name + "': field '" + probe.field + "' passed the case checks");
     const auto [best, distance] =
         on_points ? nearest_particle<Dim>(point_x, probe.point) : nearest_particle<Dim>(node_x, probe.point);
     if (best < 0) throw CaseSetupError("probe '" + probe.name + "': the " + probe.set + " set is empty");

@@ -12,6 +12,8 @@
 #include <iomanip>
 #include <optional>
 #include <ostream>
+#include <stdexcept>
+#include <string>
 
 namespace spsph {
 
@@ -110,7 +112,6 @@ RunResult run(const io::CaseConfig& config, const RunOptions& options) {
 }  // namespace setup
 
 RunResult run_case(const io::CaseConfig& config, const RunOptions& options) {
-  check_case_supported(config);
   case_time_step(config);  // refuse before anything is written
   switch (config.dim) {
     case 1:
@@ -120,7 +121,7 @@ RunResult run_case(const io::CaseConfig& config, const RunOptions& options) {
     case 3:
       return setup::run<3>(config, options);
   }
-  throw CaseSetupError(config.source + ": dim: must be 1, 2 or 3");
+  throw std::logic_error("run_case: dim = " + std::to_string(config.dim) + " passed the case checks");
 }
 
 }  // namespace spsph

@@ -86,6 +86,7 @@ inline constexpr std::array<StressPointLayoutName, 12> kStressPointLayoutNames{{
 struct ProbeFieldName {
   const char* name;
   int min_dim;
+  bool nodes_only = false;  // a node quantity (displacement): not on the stress_points set
 };
 
 inline constexpr std::array<ProbeFieldName, 15> kProbeFieldNames{{
@@ -100,10 +101,10 @@ inline constexpr std::array<ProbeFieldName, 15> kProbeFieldNames{{
     {"x", 1},
     {"y", 2},
     {"z", 3},
-    {"disp_x", 1},
-    {"disp_y", 2},
-    {"disp_z", 3},
-    {"disp", 1},
+    {"disp_x", 1, true},
+    {"disp_y", 2, true},
+    {"disp_z", 3, true},
+    {"disp", 1, true},
 }};
 
 /// probe.set.

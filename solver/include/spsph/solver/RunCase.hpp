@@ -43,9 +43,4 @@ RunResult run_case(const io::CaseConfig& config, const RunOptions& options);
 /// the stability check; throws CaseSetupError like run_case would.
 double case_time_step(const io::CaseConfig& config);
 
-/// Throws CaseSetupError (naming the key) for a valid case that this build cannot run, e.g.
-/// Stress-Particle SPH with continuity density, or the inside approach on cell-centred blocks
-/// (solver/src/CaseChecks.cpp). `spsph validate` and `run_case` call it.
-void check_case_supported(const io::CaseConfig& config);
-
 }  // namespace spsph
