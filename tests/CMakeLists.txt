@@ -47,7 +47,7 @@ set_tests_properties(app.no_subcommand_fails PROPERTIES WILL_FAIL TRUE LABELS ap
 # Bad case files: exit code 2, a message naming the key, nothing written.
 foreach(bad unknown_key:material.youngs_modulus missing_dx:dx zero_dx:dx negative_young_modulus:material.young_modulus
             poisson_ratio_half:material.poisson_ratio huge_h_over_dx:method.h_over_dx zero_end_time:time.end_time
-            unstable_dt:time.dt syntax_error:syntax_error.toml:2)
+            unstable_dt:time.dt syntax_error:syntax_error.toml:2 plastic_model_1d:material.model)
   string(REPLACE ":" ";" parts "${bad}")
   list(GET parts 0 name)
   list(SUBLIST parts 1 -1 key_parts)

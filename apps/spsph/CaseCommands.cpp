@@ -57,6 +57,7 @@ std::string describe(const io::CaseConfig& c) {
 int run_validate(const RunCommandOptions& options, std::ostream& out, std::ostream& err) {
   try {
     const auto config = load_case(options);
+    check_case_supported(config);
     const double dt = case_time_step(config);
     out << config.source << ": ok (" << describe(config) << ", dt = " << dt << " s)\n";
     return 0;
@@ -72,6 +73,7 @@ int run_run(const RunCommandOptions& options, std::ostream& out, std::ostream& e
   io::CaseConfig config;
   try {
     config = load_case(options);
+    check_case_supported(config);
     case_time_step(config);
   } catch (const io::CaseError& e) {
     err << "error: " << e.what() << "\n";

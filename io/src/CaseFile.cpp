@@ -86,7 +86,7 @@ void validate(const CaseConfig& c, const Locator& where) {
   const Checker check(c.source.empty() ? "<case>" : c.source, where);
   check_top_level(c, check);
   check_blocks(c, check);
-  check_material(c.material, c.dim, check);
+  check_material(c.material, check);
   check_method(c, check);
   check_walls(c, check);
   check_stress_points(c, check);

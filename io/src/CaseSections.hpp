@@ -32,7 +32,7 @@ void check_walls(const CaseConfig& c, const Checker& check);
 
 // CaseSectionsMaterial.cpp: [material].
 MaterialConfig read_material(Section& top, int dim);
-void check_material(const MaterialConfig& m, int dim, const Checker& check);
+void check_material(const MaterialConfig& m, const Checker& check);
 
 // CaseSectionsMethod.cpp: [method] and its sub-tables.
 MethodConfig read_method(Section& top);

@@ -51,10 +51,7 @@ MaterialConfig read_material(Section& top, int dim) {
   return m;
 }
 
-void check_material(const MaterialConfig& m, int dim, const Checker& check) {
-  if (dim == 1 && m.model != MaterialModel::LinearElastic)
-    check.fail("material.model",
-               in_quotes(to_string(m.model)) + " is not available in 1D (1D bars are linear elastic, uniaxial stress)");
+void check_material(const MaterialConfig& m, const Checker& check) {
   check.positive("material.density", m.density);
   check.positive("material.young_modulus", m.young_modulus);
   if (!(m.poisson_ratio > -1 && m.poisson_ratio < 0.5))

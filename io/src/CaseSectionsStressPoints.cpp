@@ -131,11 +131,6 @@ void check_stress_points(const CaseConfig& c, const Checker& check) {
   if (sp.approach == StressPointApproach::Inside && sp.transfer == StressPointTransfer::OwnerAverage)
     check.fail("stress_points.interpolation",
                "owner_average needs the outside approach (inside stress-points have no owner)");
-  if (sp.approach == StressPointApproach::Inside)
-    for (std::size_t b = 0; b < c.blocks.size(); ++b)
-      if (c.blocks[b].placement != Placement::NodeCentred)
-        check.fail(index_key("block", b) + ".placement",
-                   "the inside approach puts stress-points in the quads between nodes and needs node_centred blocks");
 }
 
 }  // namespace spsph::io::detail

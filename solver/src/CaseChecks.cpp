@@ -1,7 +1,11 @@
-// The set-up check `spsph validate` and `spsph run` share beyond the case file's own rules
-// (io/src/CaseSections*.cpp): the time step's stability, which needs the material's sound speed.
+// The set-up checks `spsph validate` and `spsph run` share beyond the case file's own rules
+// (io/src/CaseSections*.cpp): the time step's stability, which needs the material's sound speed,
+// and the combinations the solvers cannot set up (a plastic model in 1D, the inside approach on
+// cell-centred blocks).
 
 #include "CaseSetUp.hpp"
+
+#include <spsph/io/Names.hpp>
 
 #include <sstream>
 #include <string>
@@ -22,6 +26,20 @@ double case_time_step(const io::CaseConfig& config) {
     throw CaseSetupError(msg.str());
   }
   return dt;
+}
+
+void check_case_supported(const io::CaseConfig& config) {
+  if (config.dim == 1 && config.material.model != io::MaterialModel::LinearElastic)
+    throw CaseSetupError(config.source + ": material.model: \"" + io::to_string(config.material.model) +
+                         "\" is not available in 1D (1D bars are linear elastic, uniaxial stress)");
+  if (config.method.method != io::Method::StressParticleSph ||
+      config.stress_points.approach != io::StressPointApproach::Inside)
+    return;
+  for (std::size_t b = 0; b < config.blocks.size(); ++b)
+    if (config.blocks[b].placement != io::Placement::NodeCentred)
+      throw CaseSetupError(config.source + ": block[" + std::to_string(b) +
+                           "].placement: the inside approach puts stress-points in the quads between nodes and needs "
+                           "node_centred blocks");
 }
 
 }  // namespace spsph

@@ -54,7 +54,7 @@ auto with_material_and_kernel(const io::CaseConfig& config, F&& f) {
       return with(vp);
     }
   }
-  // The case reader refuses plastic models in 1D (io/src/CaseSectionsMaterial.cpp).
+  // check_case_supported refuses plastic models in 1D (CaseChecks.cpp).
   throw std::logic_error(std::string("material.model \"") + io::to_string(m.model) + "\" passed the case checks in " +
                          std::to_string(Dim) + "D");
 }

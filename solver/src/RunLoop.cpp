@@ -112,6 +112,7 @@ RunResult run(const io::CaseConfig& config, const RunOptions& options) {
 }  // namespace setup
 
 RunResult run_case(const io::CaseConfig& config, const RunOptions& options) {
+  check_case_supported(config);
   case_time_step(config);  // refuse before anything is written
   switch (config.dim) {
     case 1:

@@ -43,4 +43,8 @@ RunResult run_case(const io::CaseConfig& config, const RunOptions& options);
 /// the stability check; throws CaseSetupError like run_case would.
 double case_time_step(const io::CaseConfig& config);
 
+/// Throws CaseSetupError (naming the key) for a case the solvers cannot set up: a plastic model in
+/// 1D, the inside approach on cell-centred blocks. `spsph validate` and `run_case` call it.
+void check_case_supported(const io::CaseConfig& config);
+
 }  // namespace spsph
