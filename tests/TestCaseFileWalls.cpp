@@ -2,6 +2,8 @@
 // sound speed, the stress-point adaptations, stress-point XSPH and configuration IIIA; each bad
 // value is reported under its key.
 
+#include "BundledCaseText.hpp"
+
 #include <spsph/io/CaseFile.hpp>
 
 #include <gtest/gtest.h>
@@ -16,12 +18,7 @@ namespace {
 
 using spsph::io::CaseError;
 
-std::string bundled(const std::string& name) {
-  std::ifstream in(std::filesystem::path(SPSPH_SOURCE_DIR) / "cases" / (name + ".toml"));
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string bundled(const std::string& name) { return spsph::test::bundled_case_text(name); }
 
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
   const auto at = text.find(from);

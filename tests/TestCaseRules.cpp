@@ -3,6 +3,8 @@
 // validate` passed one of them (a displacement probe on stress-points) that `spsph run` then
 // refused. Each is reported under its key, with its line where the key is in the file.
 
+#include "BundledCaseText.hpp"
+
 #include <spsph/io/CaseFile.hpp>
 
 #include <gtest/gtest.h>
@@ -17,12 +19,7 @@ namespace {
 
 using spsph::io::CaseError;
 
-std::string bundled(const std::string& name) {
-  std::ifstream in(std::filesystem::path(SPSPH_SOURCE_DIR) / "cases" / (name + ".toml"));
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string bundled(const std::string& name) { return spsph::test::bundled_case_text(name); }
 
 void expect_error(const std::string& name, const std::vector<std::string>& overrides, const std::string& key,
                   const std::string& problem_part) {

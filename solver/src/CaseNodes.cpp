@@ -38,18 +38,7 @@ NodeSet<Dim, Kokkos::HostSpace> build_nodes(const io::CaseConfig& config) {
   std::vector<LatticeBlock<Dim>> blocks;
   std::size_t total = 0;
   for (std::size_t b = 0; b < config.blocks.size(); ++b) {
-    const auto& bc = config.blocks[b];
-    LatticeBlock<Dim> block;
-    for (int d = 0; d < Dim; ++d) {
-      block.origin[d] = bc.origin[d];
-      block.count[d] = bc.count[d];
-    }
-    block.spacing = config.dx;
-    block.density = config.material.density;
-    block.placement =
-        bc.placement == io::Placement::CellCentred ? LatticePlacement::CellCentred : LatticePlacement::NodeCentred;
-    block.face_volume_fractions = bc.face_volume_fractions;
-    block.group = static_cast<int>(b);
+    const auto block = lattice_block<Dim>(config, b);
     blocks.push_back(block);
     total += block.size();
   }

@@ -4,6 +4,7 @@
 // instantiated for 1D, 2D and 3D in their .cpp files.
 
 #include <spsph/core/DummyNodeSet.hpp>
+#include <spsph/core/Lattice.hpp>
 #include <spsph/core/NodeSet.hpp>
 #include <spsph/core/StressPointSet.hpp>
 #include <spsph/core/materials/LinearElastic.hpp>
@@ -31,6 +32,24 @@ struct NodeSetUp {
 
 template <int Dim>
 NodeSetUp<Dim> set_up_nodes(const io::CaseConfig& config, std::ostream* log);
+
+/// The lattice of [[block]] number b (its nodes are group b).
+template <int Dim>
+LatticeBlock<Dim> lattice_block(const io::CaseConfig& config, std::size_t b) {
+  const auto& bc = config.blocks[b];
+  LatticeBlock<Dim> block;
+  for (int d = 0; d < Dim; ++d) {
+    block.origin[d] = bc.origin[d];
+    block.count[d] = bc.count[d];
+  }
+  block.spacing = config.dx;
+  block.density = config.material.density;
+  block.placement =
+      bc.placement == io::Placement::CellCentred ? LatticePlacement::CellCentred : LatticePlacement::NodeCentred;
+  block.face_volume_fractions = bc.face_volume_fractions;
+  block.group = static_cast<int>(b);
+  return block;
+}
 
 /// The dummy-node walls of a case ([[wall]]), on the node lattice of the first node, with a dummy
 /// grid for queries up to `radius` (support plus the Verlet skin). Empty without walls.

@@ -24,14 +24,8 @@ StressPointSet<Dim, MS> build_stress_points(const io::CaseConfig& config, const 
     // Inside: the quads of every block (node-centred lattices), concatenated.
     std::vector<StressPointSet<Dim, Kokkos::HostSpace>> parts;
     std::size_t total = 0;
-    for (const auto& bc : config.blocks) {
-      LatticeBlock<Dim> block;
-      for (int d = 0; d < Dim; ++d) {
-        block.origin[d] = bc.origin[d];
-        block.count[d] = bc.count[d];
-      }
-      block.spacing = config.dx;
-      block.density = config.material.density;
+    for (std::size_t b = 0; b < config.blocks.size(); ++b) {
+      const auto block = lattice_block<Dim>(config, b);
       parts.push_back(make_inside_stress_points<Dim, Kokkos::HostSpace>(
           block, parse_inside_configuration(sp.configuration == "SP2_reflected" ? "SP2Reflected" : sp.configuration)));
       total += parts.back().size();

@@ -50,8 +50,7 @@ class PhaseSimulation<Dim, ExecSpace, std::tuple<Phases...>, std::tuple<Coupling
       const rk4::Stage stage(s, dt);
       const Real t = stage.rate_time(t0);
       for_each_phase([&](auto& p) { p.evaluate_rates(t); });
-      std::apply([&](auto&... c) { (std::apply([&](auto&... p) { c.add_rates(t, p...); }, phases_), ...); },
-                 couplings_);
+      std::apply([&](auto&... c) { (add_coupling_rates(c, t), ...); }, couplings_);
       const Real t_state = stage.state_time(t0);
       for_each_phase([&](auto& p) { p.advance_stage(stage, t_state); });
     }
@@ -86,6 +85,13 @@ class PhaseSimulation<Dim, ExecSpace, std::tuple<Phases...>, std::tuple<Coupling
   }
 
  private:
+  /// One coupling's terms, added to the rates of the phases it couples (it sees all of them).
+  /// (A helper rather than a nested pack expansion, which nvcc does not parse.)
+  template <class Coupling>
+  void add_coupling_rates(Coupling& coupling, Real t) {
+    std::apply([&](auto&... p) { coupling.add_rates(t, p...); }, phases_);
+  }
+
   template <class F>
   void for_each_phase(F&& f) {
     std::apply([&](auto&... p) { (f(p), ...); }, phases_);
