@@ -73,8 +73,10 @@ spsph::LatticeBlock<2> block_at(Real x0, int n) {
   return b;
 }
 
-spsph::StandardSphSettings<2> standard_settings() {
-  spsph::StandardSphSettings<2> s;
+/// The options both phases share (SphSettings): a block falling under gravity, positions moving.
+template <class Settings>
+Settings falling_block_settings() {
+  Settings s;
   s.dt = 2e-5;
   s.smoothing_length = 0.12;
   s.gravity[1] = -9.81;
@@ -83,13 +85,10 @@ spsph::StandardSphSettings<2> standard_settings() {
   return s;
 }
 
+spsph::StandardSphSettings<2> standard_settings() { return falling_block_settings<spsph::StandardSphSettings<2>>(); }
+
 spsph::StressParticleSettings<2> stress_particle_settings() {
-  spsph::StressParticleSettings<2> s;
-  s.dt = 2e-5;
-  s.smoothing_length = 0.12;
-  s.gravity[1] = -9.81;
-  s.av_alpha = 0.1;
-  s.update_positions = true;
+  auto s = falling_block_settings<spsph::StressParticleSettings<2>>();
   s.point_motion = spsph::StressPointMotion::InterpolatedVelocity;
   return s;
 }
