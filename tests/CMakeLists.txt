@@ -90,6 +90,17 @@ set_tests_properties(app.render_png PROPERTIES LABELS app)
 add_test(NAME app.render_missing_file_fails COMMAND spsph render ${CMAKE_CURRENT_BINARY_DIR}/no_such.h5)
 set_tests_properties(app.render_missing_file_fails PROPERTIES PASS_REGULAR_EXPRESSION "no such file" LABELS app)
 
+# Long-run safety (tests/faults/check_run_faults.sh): restarts bitwise equal to unbroken runs for
+# Standard SPH, inside SP2 and outside IIB (moving, with walls), SIGINT/SIGTERM, blow-up, busy and
+# used output directories, a full disk, bad checkpoints.
+foreach(scenario restart_standard_sph restart_inside_sp2 restart_outside_iib sigint sigterm diverged busy_directory
+                 used_directory disk_full bad_checkpoint)
+  add_test(NAME app.faults.${scenario}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/faults/check_run_faults.sh $<TARGET_FILE:spsph>
+                   ${CMAKE_CURRENT_BINARY_DIR}/faults/${scenario} ${scenario})
+  set_tests_properties(app.faults.${scenario} PROPERTIES LABELS app TIMEOUT 300)
+endforeach()
+
 # Golden regression runs (tests/golden/golden_runs.txt): every bundled case and some variants for a
 # fixed number of steps must reproduce the recorded digests bitwise (probes, flow metrics, summary,
 # every dataset of the last frame). Needs h5dump/h5ls (hdf5-tools, installed by ci/bootstrap.sh).

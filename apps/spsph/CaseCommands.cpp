@@ -2,16 +2,22 @@
 
 #include "BundledCases.hpp"
 
+#include <spsph/core/BuildInfo.hpp>
 #include <spsph/io/CaseFile.hpp>
+#include <spsph/io/CheckpointFile.hpp>
 #include <spsph/io/Names.hpp>
 #include <spsph/solver/RunCase.hpp>
 
 #include <Kokkos_Core.hpp>
 
 #include <unistd.h>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
+#include <tuple>
+#include <utility>
 
 namespace spsph::app {
 
@@ -23,20 +29,59 @@ const BundledCase* find_bundled_case(const std::string& name) {
 
 namespace {
 
-/// Exit codes: 0 success, 1 run-time failure, 2 bad input (case file, options).
+/// Exit codes: 0 success, 1 run-time failure, 2 bad input (case file, options, checkpoint),
+/// 3 the run diverged; interrupted runs exit 128 + the signal (130 SIGINT, 143 SIGTERM).
 constexpr int exit_bad_input = 2;
 constexpr int exit_failure = 1;
+constexpr int exit_diverged = 3;
+
+/// The case's text as read (stored in checkpoints, so that --restart can rebuild it).
+CaseText case_text_of(const RunCommandOptions& options) {
+  const std::string name = options.case_path.empty() ? default_case_name : options.case_path;
+  if (std::filesystem::exists(name)) {
+    std::ifstream in(name, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return {name, text.str(), options.overrides};
+  }
+  if (const BundledCase* bundled = find_bundled_case(name))
+    return {std::string("<bundled>/") + bundled->name + ".toml", bundled->text, options.overrides};
+  throw io::CaseError(name, "", 0, "no such case file, and no bundled case of that name (see `spsph cases`)");
+}
+
+/// The case of a text: its name defaults to the file stem (bundled: the bundled name).
+io::CaseConfig parse_case_text(const CaseText& text) {
+  auto config = io::parse_case_string(text.text, text.source, text.overrides);
+  const std::string bundled = "<bundled>/";
+  if (text.source.rfind(bundled, 0) == 0 && config.name.empty())
+    config.name = std::filesystem::path(text.source.substr(bundled.size())).stem().string();
+  return config;
+}
 
 io::CaseConfig load_case(const RunCommandOptions& options) {
   const std::string name = options.case_path.empty() ? default_case_name : options.case_path;
   if (std::filesystem::exists(name)) return io::parse_case_file(name, options.overrides);
-  if (const BundledCase* bundled = find_bundled_case(name)) {
-    auto config =
-        io::parse_case_string(bundled->text, std::string("<bundled>/") + bundled->name + ".toml", options.overrides);
-    if (config.name.empty()) config.name = bundled->name;
-    return config;
+  return parse_case_text(case_text_of(options));
+}
+
+/// The case of a restart: the one stored in the checkpoint, or the one given, which must be the
+/// same text with the same overrides.
+std::pair<io::CaseConfig, CaseText> restart_case(const RunCommandOptions& options) {
+  const io::CheckpointReader checkpoint(options.restart);
+  const auto& info = checkpoint.info();
+  const CaseText stored{info.case_source, info.case_text, info.case_overrides};
+  if (!options.case_path.empty()) {
+    const CaseText given = case_text_of(options);
+    if (given.text != stored.text || given.overrides != stored.overrides)
+      throw io::CheckpointMismatch("it was written by a run of " + stored.source +
+                                   (stored.overrides.empty() ? std::string() : " with other --set overrides") +
+                                   ", not of this case" + (given.text == stored.text ? " and overrides" : "") +
+                                   " (leave out the case to continue the stored one)");
   }
-  throw io::CaseError(name, "", 0, "no such case file, and no bundled case of that name (see `spsph cases`)");
+  if (info.spsph_version != build_info().spsph_version)
+    throw io::CheckpointError("it was written by spsph " + info.spsph_version + ", this is spsph " +
+                              build_info().spsph_version + " (results would not continue exactly)");
+  return {parse_case_text(stored), stored};
 }
 
 std::string describe(const io::CaseConfig& c) {
@@ -71,8 +116,14 @@ int run_validate(const RunCommandOptions& options, std::ostream& out, std::ostre
 
 int run_run(const RunCommandOptions& options, std::ostream& out, std::ostream& err) {
   io::CaseConfig config;
+  CaseText text;
   try {
-    config = load_case(options);
+    if (options.restart.empty()) {
+      text = case_text_of(options);
+      config = load_case(options);
+    } else {
+      std::tie(config, text) = restart_case(options);
+    }
     check_case_supported(config);
     case_time_step(config);
   } catch (const io::CaseError& e) {
@@ -80,6 +131,16 @@ int run_run(const RunCommandOptions& options, std::ostream& out, std::ostream& e
     return exit_bad_input;
   } catch (const CaseSetupError& e) {
     err << "error: " << e.what() << "\n";
+    return exit_bad_input;
+  } catch (const io::CheckpointError& e) {
+    err << "error: --restart " << e.what() << "\n";
+    return exit_bad_input;
+  } catch (const io::CheckpointMismatch& e) {
+    err << "error: --restart '" << options.restart << "': " << e.what() << "\n";
+    return exit_bad_input;
+  }
+  if (options.checkpoint_every && !(*options.checkpoint_every > 0 && std::isfinite(*options.checkpoint_every))) {
+    err << "error: --checkpoint-every must be > 0 and finite\n";
     return exit_bad_input;
   }
   if (options.end_time && !(*options.end_time > 0)) {
@@ -91,18 +152,45 @@ int run_run(const RunCommandOptions& options, std::ostream& out, std::ostream& e
     return exit_bad_input;
   }
   RunOptions run;
-  run.output_directory = options.output_directory.empty() ? std::filesystem::path("out") / config.name
-                                                          : std::filesystem::path(options.output_directory);
+  // A restart continues in the checkpoint's directory unless --out names another.
+  if (!options.output_directory.empty())
+    run.output_directory = options.output_directory;
+  else if (!options.restart.empty())
+    run.output_directory = std::filesystem::absolute(options.restart).parent_path();
+  else
+    run.output_directory = std::filesystem::path("out") / config.name;
   run.end_time = options.end_time;
   run.max_steps = options.max_steps;
   run.log = options.quiet ? nullptr : &out;
   run.live_progress = !options.quiet && isatty(STDOUT_FILENO);
+  run.checkpoint_interval = options.checkpoint_every;
+  run.overwrite = options.overwrite;
+  run.case_text = text;
+  if (!options.restart.empty()) run.restart = std::filesystem::path(options.restart);
   try {
-    run_case(config, run);
-    return 0;
+    const RunResult result = run_case(config, run);
+    switch (result.status) {
+      case RunStatus::Completed:
+        return 0;
+      case RunStatus::Interrupted:
+        return 128 + result.signal;
+      case RunStatus::Diverged:
+        err << "error: the run diverged at " << result.problem << " (summary.json has \"status\": \"diverged\")\n";
+        return exit_diverged;
+    }
+    return exit_failure;
   } catch (const CaseSetupError& e) {
     err << "error: " << e.what() << "\n";
     return exit_bad_input;
+  } catch (const io::CheckpointError& e) {
+    err << "error: --restart " << e.what() << "\n";
+    return exit_bad_input;
+  } catch (const io::CheckpointMismatch& e) {
+    err << "error: --restart '" << options.restart << "': " << e.what() << "\n";
+    return exit_bad_input;
+  } catch (const OutputError& e) {
+    err << "error: " << e.what() << "\n";
+    return exit_failure;
   } catch (const std::exception& e) {
     err << "error: run failed: " << e.what() << " (no complete output was left in " << run.output_directory.string()
         << ")\n";

@@ -15,6 +15,9 @@ struct RunCommandOptions {
   std::optional<long> max_steps;
   std::vector<std::string> overrides;  // --set key=value
   bool quiet = false;
+  std::optional<double> checkpoint_every;  // --checkpoint-every T [s]
+  std::string restart;                     // --restart OUT/checkpoint.h5
+  bool overwrite = false;                  // --overwrite
 };
 
 int run_run(const RunCommandOptions& options, std::ostream& out, std::ostream& err);

@@ -2,13 +2,15 @@
 //
 //   spsph info [--json]                      versions, Kokkos backends, concurrency, build type
 //   spsph run [CASE] [--out DIR] [--end-time T] [--max-steps N] [--set key=value]... [--quiet]
+//             [--checkpoint-every T] [--restart OUT/checkpoint.h5] [--overwrite]
 //   spsph validate CASE [--set key=value]... check a case without running it
 //   spsph cases                              list the bundled cases
 //   spsph render OUTPUT.h5 [--frame N|last] [--set S] [--field F] [--out FILE.png] ...
 //                                            a PNG picture of one frame of a run's output
 //
 // CASE is a case file (TOML, docs/case-format.md) or the name of a bundled case. Exit codes: 0 ok,
-// 1 run-time failure, 2 bad input. Kokkos options (--kokkos-threads=N, ...) are accepted too.
+// 1 run-time failure, 2 bad input, 3 the run diverged, 130/143 stopped by SIGINT/SIGTERM. Kokkos options
+// (--kokkos-threads=N, ...) are accepted too.
 
 #include "BundledCases.hpp"
 #include "CaseCommands.hpp"
@@ -20,6 +22,7 @@
 #include <CLI/CLI.hpp>
 #include <Kokkos_Core.hpp>
 
+#include <csignal>
 #include <cstdlib>
 #include <iostream>
 
@@ -41,6 +44,11 @@ int main(int argc, char* argv[]) {
   run->add_option("--max-steps", run_options.max_steps, "Stop after this many steps");
   run->add_option("--set", run_options.overrides, "Override a case key: --set time.end_time=2e-5 (repeatable)");
   run->add_flag("--quiet", run_options.quiet, "No progress output");
+  run->add_option("--checkpoint-every", run_options.checkpoint_every,
+                  "Write checkpoint.h5 every T simulated seconds (overrides output.checkpoint_interval)");
+  run->add_option("--restart", run_options.restart,
+                  "Continue the run of this checkpoint.h5 (the case stored in it, or CASE if it is the same)");
+  run->add_flag("--overwrite", run_options.overwrite, "Replace a previous run's output in the output directory");
 
   spsph::app::RunCommandOptions validate_options;
   auto* validate = app.add_subcommand("validate", "Check a case file without running it");
@@ -73,6 +81,9 @@ int main(int argc, char* argv[]) {
   // Kokkos's OpenMP backend warns on stdout unless OMP_PROC_BIND is set; without a choice from the
   // user, run unbound (what the OpenMP runtime does anyway) and keep the output clean.
   setenv("OMP_PROC_BIND", "false", /*overwrite=*/0);
+  // A file over the size limit (ulimit -f) should fail a write with EFBIG, reported like a full
+  // disk, rather than kill the process.
+  std::signal(SIGXFSZ, SIG_IGN);
   // Kokkos strips its own --kokkos-* arguments from argv.
   Kokkos::ScopeGuard kokkos(argc, argv);
   try {

@@ -60,7 +60,7 @@ void check_top_level(const CaseConfig& c, const Checker& check) {
 
 CaseConfig convert(Reader& r, const toml::table& root, const std::string& default_name) {
   Section top(r, root, "",
-              {"name", "dim", "dx", "block", "material", "method", "stress_points", "time", "gravity",
+              {"name", "dim", "dx", "block", "material", "method", "stress_points", "time", "output", "gravity",
                "initial_velocity", "boundary", "wall", "probe"});
   CaseConfig c;
   c.source = r.source();
@@ -74,6 +74,7 @@ CaseConfig convert(Reader& r, const toml::table& root, const std::string& defaul
   c.method = read_method(top);
   c.stress_points = read_stress_points(top, c.dim, c.method);
   c.time = read_time(top);
+  c.output = read_output(top);
   c.gravity = read_gravity(top, c.dim);
   c.initial_velocity = read_initial_velocities(top, c.dim);
   c.boundaries = read_boundaries(top, c.dim);
@@ -91,6 +92,7 @@ void validate(const CaseConfig& c, const Locator& where) {
   check_walls(c, check);
   check_stress_points(c, check);
   check_time(c.time, check);
+  check_output(c.output, check);
   check_gravity(c.gravity, c.dim, check);
   check_initial_velocities(c, check);
   check_boundaries(c, check);

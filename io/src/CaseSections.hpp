@@ -48,6 +48,10 @@ void check_time(const TimeConfig& t, const Checker& check);
 GravityConfig read_gravity(Section& top, int dim);
 void check_gravity(const GravityConfig& g, int dim, const Checker& check);
 
+// CaseSectionsOutput.cpp: [output].
+OutputConfig read_output(Section& top);
+void check_output(const OutputConfig& o, const Checker& check);
+
 // CaseSectionsProbes.cpp: [[probe]].
 std::vector<ProbeConfig> read_probes(Section& top, int dim);
 void check_probes(const CaseConfig& c, const Checker& check);

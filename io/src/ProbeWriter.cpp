@@ -1,7 +1,10 @@
 #include <spsph/io/ProbeWriter.hpp>
+#include <spsph/io/StateArchive.hpp>
 
 #include <charconv>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -19,6 +22,30 @@ std::string csv_field(const std::string& text) {
   return out + "\"";
 }
 
+std::string header_line(const std::vector<std::string>& names) {
+  std::string header = "time";
+  for (const std::string& name : names) header += "," + csv_field(name);
+  return header + '\n';
+}
+
+/// The header and the first `rows` rows of `file` (or of its .partial, if only that exists).
+std::string leading_rows(const std::filesystem::path& file, const std::string& header, std::size_t rows) {
+  std::filesystem::path source = file;
+  std::error_code ec;
+  if (!std::filesystem::exists(source, ec)) source = partial_path(file);
+  std::ifstream in(source, std::ios::binary);
+  if (!in) throw CheckpointMismatch("cannot continue '" + file.string() + "': the file is missing");
+  std::string text = header, line;
+  if (!std::getline(in, line) || line + '\n' != header)
+    throw CheckpointMismatch("cannot continue '" + source.string() + "': its columns differ from this run's");
+  std::size_t kept = 0;
+  for (; kept < rows && std::getline(in, line); ++kept) text += line + '\n';
+  if (kept < rows)
+    throw CheckpointMismatch("cannot continue '" + source.string() + "': it has " + std::to_string(kept) +
+                             " rows, the checkpoint was written after " + std::to_string(rows));
+  return text;
+}
+
 }  // namespace
 
 std::string format_double_17(double value) {
@@ -30,13 +57,18 @@ std::string format_double_17(double value) {
 }
 
 ProbeWriter::ProbeWriter(const std::filesystem::path& file, const std::vector<std::string>& names)
-    : file_(file), columns_(names.size()) {
+    : ProbeWriter(file, names, header_line(names), 0) {}
+
+ProbeWriter::ProbeWriter(const std::filesystem::path& file, const std::vector<std::string>& names,
+                         const std::filesystem::path& previous, std::size_t rows)
+    : ProbeWriter(file, names, leading_rows(previous, header_line(names), rows), rows) {}
+
+ProbeWriter::ProbeWriter(const std::filesystem::path& file, const std::vector<std::string>& names,
+                         const std::string& contents, std::size_t rows)
+    : file_(file), columns_(names.size()), rows_(rows) {
   out_.open(file_.temp_path(), std::ios::binary | std::ios::trunc);
   if (!out_) throw std::runtime_error("ProbeWriter: cannot open '" + file_.temp_path().string() + "' for writing");
-  std::string header = "time";
-  for (const std::string& name : names) header += "," + csv_field(name);
-  header += '\n';
-  out_ << header;
+  out_ << contents;
   out_.flush();
   if (!out_) throw std::runtime_error("ProbeWriter: error writing '" + file_.temp_path().string() + "'");
 }

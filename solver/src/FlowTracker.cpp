@@ -7,10 +7,49 @@
 
 namespace spsph::setup {
 
-FlowTracker::FlowTracker(const std::filesystem::path& directory, double dx)
-    : dx_(dx),
-      flow_(directory / "flow.csv", {"kinetic_energy", "front_x", "max_height", "fracture_gaps", "clumped_nodes"}),
-      surface_(directory / "free_surface.csv", {"x", "height"}) {}
+namespace {
+
+const std::vector<std::string> flow_columns{"kinetic_energy", "front_x", "max_height", "fracture_gaps",
+                                            "clumped_nodes"};
+const std::vector<std::string> surface_columns{"x", "height"};
+
+}  // namespace
+
+FlowTracker::FlowTracker(double dx) : dx_(dx) {}
+
+void FlowTracker::open(const std::filesystem::path& directory, const std::optional<std::filesystem::path>& continued) {
+  if (continued) {
+    flow_.emplace(directory / "flow.csv", flow_columns, *continued / "flow.csv", flow_rows_);
+    surface_.emplace(directory / "free_surface.csv", surface_columns, *continued / "free_surface.csv", surface_rows_);
+  } else {
+    flow_.emplace(directory / "flow.csv", flow_columns);
+    surface_.emplace(directory / "free_surface.csv", surface_columns);
+  }
+}
+
+void FlowTracker::archive_state(io::StateArchive& archive) {
+  using io::archive_value;
+  if (flow_) flow_rows_ = flow_->rows(), surface_rows_ = surface_->rows();
+  archive_value(archive, "flow/rows", flow_rows_);
+  archive_value(archive, "flow/free_surface_rows", surface_rows_);
+  for (auto [name, value] : {std::pair{"kinetic_energy", &kinetic_},
+                             {"peak_kinetic_energy", &peak_},
+                             {"peak_time", &peak_time_},
+                             {"stop_time", &stop_time_},
+                             {"front_x", &front_},
+                             {"initial_front_x", &initial_front_},
+                             {"fracture_time", &fracture_time_},
+                             {"clumping_time", &clumping_time_},
+                             {"profile_x0", &profile_.x0},
+                             {"profile_bin", &profile_.bin}})
+    archive_value(archive, std::string("flow/") + name, *value);
+  for (auto [name, value] : {std::pair{"fracture_gaps", &gaps_},
+                             {"fracture_gaps_max", &max_gaps_},
+                             {"clumped_nodes", &clumped_},
+                             {"clumped_nodes_max", &max_clumped_}})
+    archive_value(archive, std::string("flow/") + name, *value);
+  io::archive_series(archive, "flow/profile_height", profile_.height);
+}
 
 void FlowTracker::track_energy(double time, double kinetic) {
   kinetic_ = kinetic;
@@ -27,7 +66,7 @@ void FlowTracker::record_frame(double time, const std::vector<double>& xy) {
   double top = -std::numeric_limits<double>::infinity();
   for (std::size_t b = 0; b < profile_.height.size(); ++b) {
     if (std::isnan(profile_.height[b])) continue;
-    surface_.write(time, {profile_.x0 + (b + 0.5) * dx_, profile_.height[b]});
+    surface_->write(time, {profile_.x0 + (b + 0.5) * dx_, profile_.height[b]});
     top = std::max(top, profile_.height[b]);
   }
   front_ = front_position(xy, 2 * dx_);
@@ -38,12 +77,12 @@ void FlowTracker::record_frame(double time, const std::vector<double>& xy) {
   clumped_ = count_clumped_nodes(xy, 0.5 * dx_);
   max_clumped_ = std::max(max_clumped_, clumped_);
   if (clumped_ > 0 && std::isnan(clumping_time_)) clumping_time_ = time;
-  flow_.write(time, {kinetic_, front_, top, static_cast<double>(gaps_), static_cast<double>(clumped_)});
+  flow_->write(time, {kinetic_, front_, top, static_cast<double>(gaps_), static_cast<double>(clumped_)});
 }
 
 void FlowTracker::close() {
-  flow_.close();
-  surface_.close();
+  flow_->close();
+  surface_->close();
 }
 
 void FlowTracker::add_to(io::RunSummary& summary) const {

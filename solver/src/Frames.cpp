@@ -4,6 +4,7 @@
 #include "RunOutput.hpp"
 
 #include <spsph/core/StressLayout.hpp>
+#include <spsph/kernels/DeterministicSum.hpp>
 
 #include <string>
 #include <utility>
@@ -61,16 +62,12 @@ double kinetic_energy(Simulation<Dim, MS>& simulation) {
   const auto nodes = simulation.phase_output(0).node_fields();
   const auto velocity = nodes.velocity;
   const auto mass = nodes.mass;
-  double sum = 0;
-  Kokkos::parallel_reduce(
-      "spsph::kinetic_energy", Kokkos::RangePolicy<Exec>(0, velocity.extent(0)),
-      KOKKOS_LAMBDA(const int i, double& e) {
+  return deterministic_sum(
+      Exec(), "spsph::kinetic_energy", velocity.extent(0), KOKKOS_LAMBDA(const std::size_t i) {
         double u2 = 0;
         for (int d = 0; d < Dim; ++d) u2 += velocity(i, d) * velocity(i, d);
-        e += 0.5 * mass(i) * u2;
-      },
-      sum);
-  return sum;
+        return 0.5 * mass(i) * u2;
+      });
 }
 
 template std::vector<io::ParticleFrame> frames_of<1>(Simulation<1, MS>&);

@@ -138,8 +138,25 @@ ProbeRecorder<Dim>::ProbeRecorder(const io::CaseConfig& config, Simulation<Dim, 
 }
 
 template <int Dim>
-void ProbeRecorder<Dim>::open(const std::filesystem::path& directory) {
-  writer_.emplace(directory / "probes.csv", names_);
+void ProbeRecorder<Dim>::open(const std::filesystem::path& directory,
+                              const std::optional<std::filesystem::path>& continued) {
+  if (continued)
+    writer_.emplace(directory / "probes.csv", names_, *continued / "probes.csv", rows_);
+  else
+    writer_.emplace(directory / "probes.csv", names_);
+}
+
+template <int Dim>
+void ProbeRecorder<Dim>::archive_state(io::StateArchive& archive) {
+  if (writer_) rows_ = writer_->rows();
+  io::archive_value(archive, "probes/rows", rows_);
+  io::archive_series(archive, "probes/min", min_);
+  io::archive_series(archive, "probes/max", max_);
+  io::archive_series(archive, "probes/last", last_);
+  io::archive_series(archive, "probes/first_nonzero_time", first_nonzero_);
+  if (archive.restoring() && min_.size() != names_.size())
+    throw io::CheckpointMismatch("the checkpoint has " + std::to_string(min_.size()) + " probes, this case " +
+                                 std::to_string(names_.size()));
 }
 
 template <int Dim>

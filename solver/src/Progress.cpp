@@ -20,27 +20,44 @@ std::string format_duration(double seconds) {
   return s.str();
 }
 
-ProgressReporter::ProgressReporter(std::ostream* log, bool live, long total_steps, std::size_t nodes)
-    : log_(log), live_(live), total_(total_steps), nodes_(nodes), start_(Clock::now()), last_(start_) {}
+ProgressReporter::ProgressReporter(std::ostream* log, bool live, long first_step, long total_steps, std::size_t nodes)
+    : log_(log),
+      live_(live),
+      first_(first_step),
+      total_(total_steps),
+      next_percent_step_(first_step),
+      nodes_(nodes),
+      start_(Clock::now()),
+      last_(start_) {}
 
-void ProgressReporter::report(long steps_done, double time) {
-  if (!log_) return;
+void ProgressReporter::report(long step, double time) {
+  if (!log_ || total_ <= first_) return;
   const auto now = Clock::now();
   const double since = std::chrono::duration<double>(now - last_).count();
-  const bool done = steps_done == total_;
-  if (!(since > (live_ ? 0.25 : 10.0) || done)) return;
+  const bool done = step == total_;
+  // A log file is read while the job runs: a line every 5 % (and every minute), each flushed.
+  const bool due = live_ ? since > 0.5 : (step >= next_percent_step_ || since > 60.0);
+  if (!(due || done)) return;
+  if (!live_)
+    while (next_percent_step_ <= step) next_percent_step_ += std::max<long>(1, (total_ - first_) / 20);
   const double elapsed = std::chrono::duration<double>(now - start_).count();
-  const double rate = steps_done / std::max(elapsed, 1e-9);
+  const double rate = static_cast<double>(step - first_) / std::max(elapsed, 1e-9);
   std::ostringstream line;
-  line << "step " << steps_done << "/" << total_ << "  t = " << std::setprecision(6) << time << " s  " << std::fixed
-       << std::setprecision(1) << 100.0 * steps_done / total_ << "%  ETA "
-       << format_duration((total_ - steps_done) / rate) << "  " << std::scientific << std::setprecision(2)
-       << rate * static_cast<double>(nodes_) << " node-steps/s";
-  if (live_)
+  line << "step " << step << "/" << total_ << "  t = " << std::setprecision(6) << time << " s  " << std::fixed
+       << std::setprecision(1) << 100.0 * static_cast<double>(step) / static_cast<double>(total_) << "%  ETA "
+       << format_duration(static_cast<double>(total_ - step) / std::max(rate, 1e-300)) << "  " << std::scientific
+       << std::setprecision(2) << rate * static_cast<double>(nodes_) << " node-steps/s";
+  if (live_) {
     *log_ << "\r" << line.str() << (done ? "\n" : "") << std::flush;
-  else
-    *log_ << line.str() << "\n";
+    line_open_ = !done;
+  } else
+    *log_ << line.str() << std::endl;
   last_ = now;
+}
+
+void ProgressReporter::finish() {
+  if (log_ && line_open_) *log_ << "\n" << std::flush;
+  line_open_ = false;
 }
 
 namespace {

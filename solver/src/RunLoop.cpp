@@ -5,13 +5,17 @@
 #include "MakeSimulation.hpp"
 #include "RunOutput.hpp"
 
+#include <spsph/core/BuildInfo.hpp>
+#include <spsph/io/CheckpointFile.hpp>
 #include <spsph/io/Names.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <iomanip>
 #include <optional>
 #include <ostream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -42,21 +46,69 @@ void log_start(std::ostream* log, const io::CaseConfig& config, Simulation<Dim, 
        << Exec().concurrency() << " threads)\n";
 }
 
+/// The time loop's own bookkeeping between steps (also in checkpoints): when the next frame and
+/// checkpoint are due, and which step the last frame showed.
+struct LoopState {
+  double output_interval = 0, checkpoint_interval = 0;
+  double next_output = std::numeric_limits<double>::infinity();
+  double next_checkpoint = std::numeric_limits<double>::infinity();
+  long last_frame_step = 0, last_checkpoint_step = -1;
+  std::size_t frames = 0;  // frames written, restored: frames to keep
+
+  LoopState(double output, double checkpoint) : output_interval(output), checkpoint_interval(checkpoint) {
+    if (output > 0) next_output = output;
+    if (checkpoint > 0) next_checkpoint = checkpoint;
+  }
+  bool checkpoints() const { return checkpoint_interval > 0; }
+
+  static bool due(double next, double time, double dt) { return time >= next - 1e-9 * dt; }
+  static void advance(double& next, double interval, double time, double dt) {
+    while (next <= time + 1e-9 * dt) next += interval;
+  }
+
+  void archive_state(io::StateArchive& archive, double time, double dt) {
+    io::archive_value(archive, "run/next_output", next_output);
+    io::archive_value(archive, "run/last_frame_step", last_frame_step);
+    io::archive_value(archive, "run/frames", frames);
+    // The checkpoint interval may change on a restart: the next one is due at its next multiple.
+    if (archive.restoring() && checkpoints()) {
+      next_checkpoint = checkpoint_interval;
+      advance(next_checkpoint, checkpoint_interval, time, dt);
+    }
+  }
+};
+
 template <int Dim>
 RunResult finish_run(const io::CaseConfig& config, const RunOptions& options, Simulation<Dim, MS>& simulation,
-                     double wall, const ProbeRecorder<Dim>& probes, const std::optional<FlowTracker>& flow) {
-  RunResult result;
+                     double wall, long steps_timed, const ProbeRecorder<Dim>& probes,
+                     const std::optional<FlowTracker>& flow, RunResult result) {
   result.output_directory = options.output_directory;
-  result.summary = run_summary<Dim>(config, simulation, wall);
+  result.summary = run_summary<Dim>(config, simulation, wall, steps_timed);
+  result.summary.extra_strings.push_back({"status", to_string(result.status)});
+  if (result.status == RunStatus::Diverged) result.summary.extra_strings.push_back({"divergence", result.problem});
+  if (result.status == RunStatus::Interrupted)
+    result.summary.extra_strings.push_back({"signal", result.signal == SIGTERM ? "SIGTERM" : "SIGINT"});
+  if (std::filesystem::exists(options.output_directory / "checkpoint.h5"))
+    result.summary.extra_strings.push_back({"checkpoint", "checkpoint.h5"});
   if (flow) flow->add_to(result.summary);
   probes.add_to(result.summary, config);
   io::write_summary_json(options.output_directory / "summary.json", result.summary);
-  if (options.log)
-    *options.log << "done: " << simulation.steps() << " steps in " << format_duration(wall) << " (" << std::scientific
+  if (options.log && result.status == RunStatus::Completed)
+    *options.log << "done: " << steps_timed << " steps in " << format_duration(wall) << " (" << std::scientific
                  << std::setprecision(3) << result.summary.node_steps_per_s << " node-steps/s)\n"
                  << std::defaultfloat << "output: " << options.output_directory.string()
                  << "/ (output.xmf opens in ParaView; probes.csv; summary.json)\n";
+  if (options.log && result.status == RunStatus::Interrupted)
+    *options.log << "interrupted at step " << simulation.steps() << ", t = " << simulation.time()
+                 << " s: continue with `spsph run --restart " << (options.output_directory / "checkpoint.h5").string()
+                 << "`\n";
   return result;
+}
+
+/// Whether two paths name the same existing directory.
+bool same_directory(const std::filesystem::path& a, const std::filesystem::path& b) {
+  std::error_code ec;
+  return std::filesystem::exists(a, ec) && std::filesystem::exists(b, ec) && std::filesystem::equivalent(a, b, ec);
 }
 
 template <int Dim>
@@ -65,12 +117,38 @@ RunResult run(const io::CaseConfig& config, const RunOptions& options) {
   ProbeRecorder<Dim> probes(config, *simulation, options.log);  // throws before anything is written
   long steps_to_end = 0;
   const long total_steps = steps_to_run(config, options, simulation->dt(), steps_to_end);
-  const auto& dir = options.output_directory;
-  std::filesystem::create_directories(dir);
-  io::FrameWriter frames(dir, "output");
-  probes.open(dir);
+  const double dt = simulation->dt();
   std::optional<FlowTracker> flow;
-  if (Dim == 2 && config.method.update_positions) flow.emplace(dir, config.dx);
+  if (Dim == 2 && config.method.update_positions) flow.emplace(config.dx);
+  LoopState loop(config.time.output_interval, options.checkpoint_interval.value_or(config.output.checkpoint_interval));
+
+  // A restart restores everything before the output directory is touched: a checkpoint that does
+  // not fit leaves nothing behind.
+  std::optional<std::filesystem::path> continued;
+  if (options.restart) {
+    io::CheckpointReader checkpoint(*options.restart);
+    if (checkpoint.info().dim != Dim)
+      throw io::CheckpointMismatch("the checkpoint is of a " + std::to_string(checkpoint.info().dim) + "D run");
+    simulation->archive_state(checkpoint);
+    probes.archive_state(checkpoint);
+    if (flow) flow->archive_state(checkpoint);
+    loop.archive_state(checkpoint, simulation->time(), dt);
+    if (simulation->steps() >= total_steps)
+      throw CaseSetupError("--restart: the checkpoint is at step " + std::to_string(simulation->steps()) +
+                           " (t = " + std::to_string(simulation->time()) + " s), the run ends at step " +
+                           std::to_string(total_steps) + ": give a later --end-time or a larger --max-steps");
+    continued = std::filesystem::absolute(*options.restart).parent_path();
+  }
+  using Start = OutputDirectory::Start;
+  const bool in_place = continued && same_directory(*continued, options.output_directory);
+  OutputDirectory directory(options.output_directory, in_place            ? Start::Continue
+                                                      : options.overwrite ? Start::Overwrite
+                                                                          : Start::Fresh);
+  const auto& dir = directory.path();
+  io::FrameWriter frames(dir, "output");
+  probes.open(dir, continued);
+  if (flow) flow->open(dir, continued);
+
   auto write_frame = [&]() {
     for (std::size_t p = 0; p < simulation->phase_count(); ++p) simulation->phase_output(p).refresh_for_output();
     frames.write_frame(simulation->steps(), simulation->time(), frames_of<Dim>(*simulation));
@@ -79,37 +157,94 @@ RunResult run(const io::CaseConfig& config, const RunOptions& options) {
   auto track_energy = [&]() {
     if (flow) flow->track_energy(simulation->time(), kinetic_energy<Dim>(*simulation));
   };
+  auto write_checkpoint = [&]() {
+    io::CheckpointInfo info;
+    info.spsph_version = build_info().spsph_version;
+    info.case_source = options.case_text.source, info.case_text = options.case_text.text;
+    info.case_overrides = options.case_text.overrides;
+    info.dim = Dim, info.steps = simulation->steps(), info.time = simulation->time();
+    io::CheckpointWriter checkpoint(dir / "checkpoint.h5", info);
+    loop.frames = frames.frames();
+    simulation->archive_state(checkpoint);
+    probes.archive_state(checkpoint);
+    if (flow) flow->archive_state(checkpoint);
+    loop.archive_state(checkpoint, simulation->time(), dt);
+    checkpoint.commit();
+    loop.last_checkpoint_step = simulation->steps();
+  };
+
+  StopSignals signals;
   log_start<Dim>(options.log, config, *simulation, total_steps, steps_to_end, options);
-  track_energy();
-  write_frame();
-  probes.record(*simulation);
-  const double dt = simulation->dt(), interval = config.time.output_interval;
-  double next_output = interval > 0 ? interval : std::numeric_limits<double>::infinity();
-  long last_frame_step = 0;
-  ProgressReporter progress(options.log, options.live_progress, total_steps,
+  if (continued) {
+    if (options.log)
+      *options.log << "continuing from " << options.restart->string() << " at step " << simulation->steps()
+                   << ", t = " << simulation->time() << " s\n";
+  } else {
+    track_energy();
+    write_frame();
+    probes.record(*simulation);
+  }
+  RunResult result;
+  ProgressReporter progress(options.log, options.live_progress, simulation->steps(), total_steps,
                             simulation->phase_output(0).node_fields().size());
   const auto start = std::chrono::steady_clock::now();
-  for (long s = 0; s < total_steps; ++s) {
+  const long first_step = simulation->steps();
+  while (simulation->steps() < total_steps) {
     simulation->step();
+    const double time = simulation->time();
+    if (const auto bad = find_divergence<Dim>(*simulation)) {
+      std::ostringstream problem;
+      problem << "step " << simulation->steps() << " (t = " << time << " s): " << bad->what
+              << "; the last good frame is step " << loop.last_frame_step;
+      result.status = RunStatus::Diverged, result.problem = problem.str();
+      break;
+    }
     track_energy();
     probes.record(*simulation);
-    if (simulation->time() >= next_output - 1e-9 * dt) {
+    if (LoopState::due(loop.next_output, time, dt)) {
       write_frame();
-      last_frame_step = simulation->steps();
-      while (next_output <= simulation->time() + 1e-9 * dt) next_output += interval;
+      loop.last_frame_step = simulation->steps();
+      LoopState::advance(loop.next_output, loop.output_interval, time, dt);
     }
-    progress.report(s + 1, simulation->time());
+    if (LoopState::due(loop.next_checkpoint, time, dt)) {
+      write_checkpoint();
+      LoopState::advance(loop.next_checkpoint, loop.checkpoint_interval, time, dt);
+    }
+    progress.report(simulation->steps(), time);
+    if ((result.signal = signals.received()) != 0) {
+      result.status = RunStatus::Interrupted;
+      break;
+    }
   }
+  progress.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (last_frame_step != simulation->steps()) write_frame();
+  if (result.status != RunStatus::Diverged) {
+    // The checkpoint comes before the closing frame, which a restart does not keep.
+    const bool checkpoint_now = result.status == RunStatus::Interrupted || loop.checkpoints();
+    if (checkpoint_now && loop.last_checkpoint_step != simulation->steps()) write_checkpoint();
+    if (loop.last_frame_step != simulation->steps()) write_frame();
+  }
   probes.close();
   if (flow) flow->close();
   frames.close();
-  return finish_run(config, options, *simulation, wall, probes, flow);
+  return finish_run(config, options, *simulation, wall, simulation->steps() - first_step, probes, flow,
+                    std::move(result));
 }
 
 }  // namespace
 }  // namespace setup
+
+const char* to_string(RunStatus status) {
+  switch (status) {
+    case RunStatus::Completed:
+      return "completed";
+    case RunStatus::Interrupted:
+      return "interrupted";
+    case RunStatus::Diverged:
+      return "diverged";
+  }
+  return "unknown";
+}
 
 RunResult run_case(const io::CaseConfig& config, const RunOptions& options) {
   check_case_supported(config);

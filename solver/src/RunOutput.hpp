@@ -9,8 +9,11 @@
 #include <spsph/core/FlowMetrics.hpp>
 #include <spsph/io/FrameWriter.hpp>
 #include <spsph/io/ProbeWriter.hpp>
+#include <spsph/io/StateArchive.hpp>
 #include <spsph/io/SummaryWriter.hpp>
 #include <spsph/solver/Simulation.hpp>
+
+#include <signal.h>
 
 #include <chrono>
 #include <filesystem>
@@ -27,9 +30,63 @@ namespace spsph::setup {
 template <int Dim>
 std::vector<io::ParticleFrame> frames_of(Simulation<Dim, MS>& simulation);
 
-/// The kinetic energy of the first phase's nodes, sum of m u^2 / 2 [J].
+/// The kinetic energy of the first phase's nodes, sum of m u^2 / 2 [J], the same to the last bit
+/// for any thread count (kernels/DeterministicSum.hpp).
 template <int Dim>
 double kinetic_energy(Simulation<Dim, MS>& simulation);
+
+/// A state that has blown up: the first particle (lowest index, first phase first) whose
+/// velocity is not finite or above its phase's sound speed, or whose stress is not finite.
+struct Divergence {
+  int phase = 0;
+  std::string set;  // "nodes" or "stress_points"
+  long particle = -1;
+  std::string what;  // e.g. "node 12 of phase 0 has a non-finite velocity"
+};
+/// Checked after every step: one pass over the nodes (and the stress carriers), Min reductions.
+template <int Dim>
+std::optional<Divergence> find_divergence(Simulation<Dim, MS>& simulation);
+
+/// SIGINT and SIGTERM while it lives: the first is recorded (received() returns it, the run stops
+/// after the current step), a second ends the process at once. The previous handlers come back
+/// when it is destroyed.
+class StopSignals {
+ public:
+  StopSignals();
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+  ~StopSignals();
+  /// The signal received so far, or 0.
+  int received() const;
+
+ private:
+  struct sigaction previous_int_ {
+  }, previous_term_{};
+};
+
+/// The output directory, created and locked (flock on DIR/.spsph.lock) for the lifetime of the
+/// run, so a second run into it is refused instead of mixing files.
+class OutputDirectory {
+ public:
+  enum class Start {
+    Fresh,      // refuse (CaseSetupError) if it holds a run's output
+    Overwrite,  // remove a previous run's files first
+    Continue,   // a restart continues the files in it
+  };
+  /// Throws OutputError if it cannot be created or written, CaseSetupError if another run holds
+  /// it or (Fresh) it holds a previous run's output.
+  OutputDirectory(const std::filesystem::path& directory, Start start);
+  OutputDirectory(const OutputDirectory&) = delete;
+  OutputDirectory& operator=(const OutputDirectory&) = delete;
+  ~OutputDirectory();
+  const std::filesystem::path& path() const { return directory_; }
+
+ private:
+  void remove_run_files();
+  void release();
+  std::filesystem::path directory_;
+  int lock_fd_ = -1;
+};
 
 /// probes.csv: each [[probe]] samples one field at the particle of its set nearest to its point at
 /// t = 0, every step; and the per-probe statistics of summary.json.
@@ -38,8 +95,11 @@ class ProbeRecorder {
  public:
   /// Picks the probes' particles; throws CaseSetupError for a probe that cannot be sampled.
   ProbeRecorder(const io::CaseConfig& config, Simulation<Dim, MS>& simulation, std::ostream* log);
-  /// Starts probes.csv in `directory` (after every set-up check passed).
-  void open(const std::filesystem::path& directory);
+  /// Starts probes.csv in `directory` (after every set-up check passed); a restarted run continues
+  /// the probes.csv of `continued` (the checkpoint's directory) with the rows up to the checkpoint.
+  void open(const std::filesystem::path& directory, const std::optional<std::filesystem::path>& continued);
+  /// Checkpoints: the statistics so far and the number of rows written.
+  void archive_state(io::StateArchive& archive);
   /// Gathers the probes from the current state and appends a row.
   void record(Simulation<Dim, MS>& simulation);
   void close() { writer_->close(); }
@@ -55,6 +115,7 @@ class ProbeRecorder {
   bool needs_interpolation_ = false;  // a node stress / eps_p probe in Stress-Particle SPH
   std::vector<std::string> names_;
   std::optional<io::ProbeWriter> writer_;
+  std::size_t rows_ = 0;  // restored from a checkpoint: rows to keep
   std::vector<double> row_, min_, max_, last_, first_nonzero_;
 };
 
@@ -63,7 +124,12 @@ class ProbeRecorder {
 /// core/FlowMetrics.hpp: run-out, stop time (kinetic energy below 1e-3 of its peak), fracture count.
 class FlowTracker {
  public:
-  FlowTracker(const std::filesystem::path& directory, double dx);
+  explicit FlowTracker(double dx);
+  /// Starts flow.csv and free_surface.csv in `directory`, or continues those of `continued` (a
+  /// restart: the checkpoint's directory) with the rows up to the checkpoint.
+  void open(const std::filesystem::path& directory, const std::optional<std::filesystem::path>& continued);
+  /// Checkpoints: every running metric, the last profile and the rows written.
+  void archive_state(io::StateArchive& archive);
   /// Every step: the kinetic energy's peak and the stop time.
   void track_energy(double time, double kinetic);
   /// Every frame: positions as x0, y0, x1, y1, ...
@@ -74,24 +140,29 @@ class FlowTracker {
  private:
   static constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   double dx_;
-  io::ProbeWriter flow_, surface_;
+  std::optional<io::ProbeWriter> flow_, surface_;
+  std::size_t flow_rows_ = 0, surface_rows_ = 0;  // restored from a checkpoint: rows to keep
   FreeSurfaceProfile profile_;
   double kinetic_ = 0, peak_ = 0, peak_time_ = nan, stop_time_ = nan;
   double front_ = nan, initial_front_ = nan, fracture_time_ = nan, clumping_time_ = nan;
   long gaps_ = 0, max_gaps_ = 0, clumped_ = 0, max_clumped_ = 0;
 };
 
-/// The progress line: every 10 s into a log, or a refreshed line on a terminal.
+/// The progress line: on a terminal a line refreshed every 0.5 s; into a log (batch jobs) a
+/// flushed line every 5 % of the steps and at least every minute.
 class ProgressReporter {
  public:
-  ProgressReporter(std::ostream* log, bool live, long total_steps, std::size_t nodes);
-  void report(long steps_done, double time);
+  /// Steps are counted from `first_step` (0, or the checkpoint's step) to `total_steps`.
+  ProgressReporter(std::ostream* log, bool live, long first_step, long total_steps, std::size_t nodes);
+  void report(long step, double time);
+  /// Ends a live line (before other messages).
+  void finish();
 
  private:
   using Clock = std::chrono::steady_clock;
   std::ostream* log_;
-  bool live_;
-  long total_;
+  bool live_, line_open_ = false;
+  long first_, total_, next_percent_step_;
   std::size_t nodes_;
   Clock::time_point start_, last_;
 };
@@ -101,8 +172,10 @@ std::string format_duration(double seconds);
 std::string method_description(const io::CaseConfig& config);
 
 /// summary.json's run facts and the generic metrics of the end state (kinetic energy, maximum
-/// displacement and plastic strain, momentum, sigma_yy roughness).
+/// displacement and plastic strain, momentum, sigma_yy roughness). The throughput is of the
+/// `steps_timed` steps this process ran in `wall_seconds` (fewer than steps() after a restart).
 template <int Dim>
-io::RunSummary run_summary(const io::CaseConfig& config, Simulation<Dim, MS>& simulation, double wall_seconds);
+io::RunSummary run_summary(const io::CaseConfig& config, Simulation<Dim, MS>& simulation, double wall_seconds,
+                           long steps_timed);
 
 }  // namespace spsph::setup

@@ -57,7 +57,8 @@ void add_end_state_metrics(const io::CaseConfig& config, Simulation<Dim, MS>& si
 }  // namespace
 
 template <int Dim>
-io::RunSummary run_summary(const io::CaseConfig& config, Simulation<Dim, MS>& simulation, double wall_seconds) {
+io::RunSummary run_summary(const io::CaseConfig& config, Simulation<Dim, MS>& simulation, double wall_seconds,
+                           long steps_timed) {
   io::RunSummary summary;
   const auto& phase = simulation.phase_output(0);
   const std::size_t nodes = phase.node_fields().size();
@@ -69,7 +70,8 @@ io::RunSummary run_summary(const io::CaseConfig& config, Simulation<Dim, MS>& si
   summary.steps = simulation.steps();
   summary.final_time = simulation.time();
   summary.wall_seconds = wall_seconds;
-  summary.node_steps_per_s = wall_seconds > 0 ? static_cast<double>(nodes) * simulation.steps() / wall_seconds : 0;
+  summary.node_steps_per_s =
+      wall_seconds > 0 ? static_cast<double>(nodes) * static_cast<double>(steps_timed) / wall_seconds : 0;
   summary.extra_strings = {{"method", io::to_string(config.method.method)},
                            {"material", io::to_string(config.material.model)},
                            {"kernel", config.method.kernel},
@@ -81,8 +83,8 @@ io::RunSummary run_summary(const io::CaseConfig& config, Simulation<Dim, MS>& si
   return summary;
 }
 
-template io::RunSummary run_summary<1>(const io::CaseConfig&, Simulation<1, MS>&, double);
-template io::RunSummary run_summary<2>(const io::CaseConfig&, Simulation<2, MS>&, double);
-template io::RunSummary run_summary<3>(const io::CaseConfig&, Simulation<3, MS>&, double);
+template io::RunSummary run_summary<1>(const io::CaseConfig&, Simulation<1, MS>&, double, long);
+template io::RunSummary run_summary<2>(const io::CaseConfig&, Simulation<2, MS>&, double, long);
+template io::RunSummary run_summary<3>(const io::CaseConfig&, Simulation<3, MS>&, double, long);
 
 }  // namespace spsph::setup

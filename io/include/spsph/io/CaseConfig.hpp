@@ -176,6 +176,10 @@ struct GravityConfig {
   double ramp_time = 0;  // [s] linear ramp from 0 to full; 0: applied at once
 };
 
+struct OutputConfig {
+  double checkpoint_interval = 0;  // [s] between checkpoints (checkpoint.h5); 0: none
+};
+
 struct CaseConfig {
   std::string name;    // case name (file stem unless `name` is given)
   std::string source;  // path of the case file, or "<built-in>"
@@ -186,6 +190,7 @@ struct CaseConfig {
   MethodConfig method;
   StressPointConfig stress_points;  // used when method.method == StressParticleSph
   TimeConfig time;
+  OutputConfig output;
   GravityConfig gravity;
   std::vector<InitialVelocityConfig> initial_velocity;
   std::vector<BoundaryGroupConfig> boundaries;

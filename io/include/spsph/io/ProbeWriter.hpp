@@ -18,6 +18,11 @@ class ProbeWriter {
   /// Opens `<file>.partial` and writes the header. Names containing ',', '"' or line breaks are
   /// quoted as in RFC 4180. Throws std::runtime_error if the file cannot be opened.
   ProbeWriter(const std::filesystem::path& file, const std::vector<std::string>& names);
+  /// Continues a restarted run: starts `<file>.partial` with the header and the first `rows` rows
+  /// of `previous` (a run's final file, or its .partial when the run never finished; it may be
+  /// `file` itself). Throws CheckpointMismatch if `previous` has another header or fewer rows.
+  ProbeWriter(const std::filesystem::path& file, const std::vector<std::string>& names,
+              const std::filesystem::path& previous, std::size_t rows);
   ProbeWriter(const ProbeWriter&) = delete;
   ProbeWriter& operator=(const ProbeWriter&) = delete;
   /// Not closed: removes the .partial file (an existing final file is untouched).
@@ -33,6 +38,10 @@ class ProbeWriter {
   std::size_t rows() const { return rows_; }
 
  private:
+  /// Starts the temporary with `contents` (the header and `rows` rows).
+  ProbeWriter(const std::filesystem::path& file, const std::vector<std::string>& names, const std::string& contents,
+              std::size_t rows);
+
   AtomicFile file_;  // before out_: the stream is closed before the temporary is removed
   std::ofstream out_;
   std::size_t columns_ = 0;

@@ -37,6 +37,9 @@ class PhaseOutput {
   /// The particles that integrate the stress (position, mass, density, stress): the nodes in
   /// Standard SPH, the stress-points in Stress-Particle SPH.
   virtual Fields stress_carrier() const = 0;
+  /// The numerical sound speed c of the phase's material [m/s] (Eq. (4.117)); the weakly
+  /// compressible model assumes particle speeds well below it.
+  virtual Real sound_speed() const = 0;
 };
 
 }  // namespace spsph

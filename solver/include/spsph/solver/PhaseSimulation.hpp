@@ -19,6 +19,7 @@
 #include <spsph/solver/StepClock.hpp>
 
 #include <stdexcept>
+#include <string>
 #include <tuple>
 #include <utility>
 
@@ -74,6 +75,21 @@ class PhaseSimulation<Dim, ExecSpace, std::tuple<Phases...>, std::tuple<Coupling
     return *out;
   }
   const DummyWalls<Dim, memory_space>& walls() const override { return walls_; }
+
+  /// The clock and every phase ("phase0/", "phase1/", ...). The walls are fixed by the set-up and
+  /// the couplings keep no state between steps, so neither is stored.
+  void archive_state(StateArchive& archive) override {
+    long steps = clock_.steps();
+    Real dt = clock_.dt();
+    archive_value(archive, "clock/steps", steps);
+    archive_value(archive, "clock/dt", dt);
+    if (archive.restoring() && dt != clock_.dt())
+      throw CheckpointMismatch("the checkpoint's time step differs from this run's (" + std::to_string(dt) + " s vs " +
+                               std::to_string(clock_.dt()) + " s)");
+    std::size_t k = 0;
+    for_each_phase([&](auto& p) { p.archive_state(archive, "phase" + std::to_string(k++) + "/"); });
+    if (archive.restoring()) clock_.restore(steps);
+  }
 
   template <std::size_t P>
   auto& phase() {

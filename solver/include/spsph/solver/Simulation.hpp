@@ -5,6 +5,7 @@
 
 #include <spsph/solver/DummyWalls.hpp>
 #include <spsph/solver/PhaseOutput.hpp>
+#include <spsph/solver/StateArchiveViews.hpp>
 
 #include <cstddef>
 #include <string>
@@ -23,6 +24,9 @@ class Simulation {
   virtual std::size_t phase_count() const = 0;
   virtual PhaseOutput<Dim, MemorySpace>& phase_output(std::size_t p) = 0;
   virtual const DummyWalls<Dim, MemorySpace>& walls() const = 0;
+  /// Saves the state a restart needs (clock, every phase), or restores it into a simulation set up
+  /// from the same case; throws CheckpointMismatch if the archive does not fit.
+  virtual void archive_state(StateArchive& archive) = 0;
 };
 
 }  // namespace spsph

@@ -31,6 +31,7 @@
 #include <spsph/solver/VerletSkin.hpp>
 
 #include <stdexcept>
+#include <string>
 
 namespace spsph {
 
@@ -143,6 +144,25 @@ class StandardSphPhase : public PhaseOutput<Dim, typename ExecSpace::memory_spac
     if (settings_.particle_shifting) shift_and_refresh(dt);
   }
 
+  /// Checkpoints (io/StateArchive.hpp): what carries over from one step to the next. Restoring
+  /// into a phase set up from the same case then rebuilds what derives from it: the lists from the
+  /// positions of their last build, the pair data from the current positions.
+  void archive_state(StateArchive& archive, const std::string& prefix) {
+    spsph::archive_state(archive, prefix + "nodes/", nodes_);
+    archive_view(archive, prefix + "nodes/stress", stress_);
+    archive_view(archive, prefix + "nodes/plastic_strain", plastic_strain_);
+    archive_view(archive, prefix + "nodes/displacement", displacement_);
+    skin_.archive_state(archive, prefix + "verlet_skin/");
+    long builds = list_builds_;
+    archive_value(archive, prefix + "neighbour_list_builds", builds);
+    archive_value(archive, prefix + "free_surface_nodes", surface_nodes_);
+    if (!archive.restoring()) return;
+    skin_.rebuild_as_recorded(
+        exec_, [&](bool force) { refresh_neighbours(force); }, nodes_.position);
+    list_builds_ = builds;
+    exec_.fence();
+  }
+
   // ---- state ----
   const NodeSet<Dim, memory_space>& nodes() const { return nodes_; }
   const Stress& stress() const { return stress_; }
@@ -155,7 +175,7 @@ class StandardSphPhase : public PhaseOutput<Dim, typename ExecSpace::memory_spac
   const StandardSphSettings<Dim>& settings() const { return settings_; }
   /// Particle shifting: nodes found on the free surface at the last step.
   long free_surface_nodes() const { return surface_nodes_; }
-  Real sound_speed() const { return sound_speed_; }
+  Real sound_speed() const override { return sound_speed_; }
 
   // ---- PhaseOutput ----
   void refresh_for_output() override {}

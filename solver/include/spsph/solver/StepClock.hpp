@@ -19,6 +19,11 @@ class StepClock {
   Real time() const { return static_cast<Real>(steps_) * dt_; }
   /// Called once at the end of every step, after the particles moved.
   void advance() { ++steps_; }
+  /// Restoring a checkpoint: the clock as it was after `steps` steps.
+  void restore(long steps) {
+    if (steps < 0) throw std::invalid_argument("StepClock: a negative step count");
+    steps_ = steps;
+  }
 
  private:
   Real dt_ = 0;

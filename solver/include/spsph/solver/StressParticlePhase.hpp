@@ -49,6 +49,7 @@
 #include <spsph/solver/VerletSkin.hpp>
 
 #include <stdexcept>
+#include <string>
 
 namespace spsph {
 
@@ -145,6 +146,35 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
       integrate_displacement(exec_, displacement_, u_old_, nodes_.velocity, dt);
   }
 
+  /// Checkpoints (io/StateArchive.hpp): what carries over from one step to the next, including
+  /// the motion rule's memory (offsets, the motion filter's reference positions and mobility).
+  /// Restoring into a phase set up from the same case then rebuilds what derives from it: the lists
+  /// from the positions of their last build, transfer weights and pair data from the current ones.
+  void archive_state(StateArchive& archive, const std::string& prefix) {
+    spsph::archive_state(archive, prefix + "nodes/", nodes_);
+    spsph::archive_state(archive, prefix + "stress_points/", points_);
+    archive_view(archive, prefix + "nodes/displacement", displacement_);
+    archive_view(archive, prefix + "nodes/interpolated_stress", node_stress_);
+    archive_view(archive, prefix + "nodes/interpolated_plastic_strain", node_plastic_strain_);
+    const auto optional_view = [&](const std::string& name, const auto& view) {
+      if (view.extent(0) > 0) archive_view(archive, prefix + name, view);
+    };
+    optional_view("stress_points/offset", point_offset_);
+    optional_view("nodes/filter_reference", filter_reference_);
+    optional_view("nodes/mobile", mobile_);
+    optional_view("nodes/adapted", adapted_);
+    skin_.archive_state(archive, prefix + "verlet_skin/");
+    long builds = list_builds_;
+    archive_value(archive, prefix + "neighbour_list_builds", builds);
+    archive_value(archive, prefix + "reset_stress_points", reset_stress_points_);
+    archive_value(archive, prefix + "adapted_nodes", adapted_nodes_);
+    if (!archive.restoring()) return;
+    skin_.rebuild_as_recorded(
+        exec_, [&](bool force) { refresh_geometry(force); }, nodes_.position, points_.position);
+    list_builds_ = builds;
+    exec_.fence();
+  }
+
   // ---- state ----
   const NodeSet<Dim, memory_space>& nodes() const { return nodes_; }
   const StressPointSet<Dim, memory_space>& stress_points() const { return points_; }
@@ -164,7 +194,7 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
     apply_interpolation_weights(exec_, node_to_points_, node_pairs_.phi, eps, node_eps);
     exec_.fence();
   }
-  Real sound_speed() const { return sound_speed_; }
+  Real sound_speed() const override { return sound_speed_; }
   const NeighbourList<memory_space>& node_to_stress_points() const { return node_to_points_; }
   const NeighbourList<memory_space>& stress_point_to_nodes() const { return point_to_nodes_; }
   /// How often the neighbour lists were rebuilt (once at construction, then when a skin ran out).

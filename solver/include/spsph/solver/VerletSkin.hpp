@@ -7,7 +7,10 @@
 #include <spsph/core/Math.hpp>
 #include <spsph/core/Types.hpp>
 #include <spsph/kernels/NeighbourList.hpp>
+#include <spsph/solver/StateArchiveViews.hpp>
 
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace spsph {
@@ -46,6 +49,32 @@ class VerletSkin {
     }
     std::size_t k = 0;
     ((Kokkos::deep_copy(exec, reference_[k++], positions)), ...);
+  }
+
+  /// Checkpoints: the positions of the last build, which decide the next rebuild.
+  void archive_state(StateArchive& archive, const std::string& prefix) {
+    for (std::size_t k = 0; k < reference_.size(); ++k)
+      archive_view(archive, prefix + "position_at_build_" + std::to_string(k), reference_[k]);
+  }
+
+  /// After restoring a checkpoint: the lists exactly as the interrupted run had them. `refresh(true)`
+  /// runs with every tracked set moved back to its positions of the last build (so the lists are
+  /// rebuilt from the same positions, in the same order), then `refresh(false)` at the current
+  /// positions (pair data). `positions` are the tracked sets, in the order they were recorded.
+  template <class ExecSpace, class Refresh, class... Positions>
+  void rebuild_as_recorded(const ExecSpace& exec, Refresh&& refresh, const Positions&... positions) {
+    if (reference_.size() != sizeof...(Positions))
+      throw std::logic_error("VerletSkin::rebuild_as_recorded: the lists were never built");
+    std::vector<Vector> current;
+    ((current.push_back(Vector("verlet_skin.current_position", positions.extent(0))),
+      Kokkos::deep_copy(exec, current.back(), positions)),
+     ...);
+    std::size_t k = 0;
+    ((Kokkos::deep_copy(exec, positions, reference_[k++])), ...);
+    refresh(true);
+    k = 0;
+    ((Kokkos::deep_copy(exec, positions, current[k++])), ...);
+    refresh(false);
   }
 
  private:
