@@ -94,7 +94,7 @@ set_tests_properties(app.render_missing_file_fails PROPERTIES PASS_REGULAR_EXPRE
 # Standard SPH, inside SP2 and outside IIB (moving, with walls), SIGINT/SIGTERM, blow-up, busy and
 # used output directories, a full disk, bad checkpoints.
 foreach(scenario restart_standard_sph restart_inside_sp2 restart_outside_iib sigint sigterm diverged busy_directory
-                 used_directory disk_full bad_checkpoint)
+                 used_directory disk_full bad_checkpoint thread_counts)
   add_test(NAME app.faults.${scenario}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/faults/check_run_faults.sh $<TARGET_FILE:spsph>
                    ${CMAKE_CURRENT_BINARY_DIR}/faults/${scenario} ${scenario})

@@ -14,6 +14,7 @@
 #                    --overwrite (exit 2, nothing touched) and starts clean with it
 #   disk_full        writes fail (ulimit -f): exit 1, a message, no file left looking complete
 #   bad_checkpoint   --restart of a missing file, a non-checkpoint, another case's checkpoint: exit 2
+#   thread_counts    1 and 2 OpenMP threads give bitwise equal output, kinetic energy included
 set -euo pipefail
 spsph=$1 work=$2 scenario=$3
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -178,6 +179,13 @@ case "$scenario" in
     expect_rc 2 "$spsph" run --restart one/checkpoint.h5 --max-steps 4 --quiet
     grep -q "give a later --end-time" cmd.err || fail "nothing to do: $(cat cmd.err)"
     echo "refused: missing, not HDF5, not a checkpoint, another case, nothing left to run"
+    ;;
+  thread_counts)
+    with_probes collapse_cohesive_coarse_sp
+    OMP_NUM_THREADS=1 "$spsph" run case.toml --max-steps 200 --out one --quiet
+    OMP_NUM_THREADS=2 "$spsph" run case.toml --max-steps 200 --out two --quiet
+    diff <(digest_of one) <(digest_of two) > digest.diff || { head -20 digest.diff >&2; fail "1 and 2 threads differ"; }
+    echo "1 and 2 threads: bitwise equal (flow.csv kinetic energy $(tail -1 two/flow.csv | cut -d, -f2))"
     ;;
   *) fail "unknown scenario '$scenario'" ;;
 esac
