@@ -3,6 +3,9 @@
 #
 #   ci/bootstrap.sh            Debian packages + Kokkos 3.4.1 (Serial+OpenMP)
 #   ci/bootstrap.sh --cuda     ... and a second Kokkos 3.4.1 (CUDA+OpenMP, sm_80) patched for CUDA 13
+#   ci/bootstrap.sh --with-paraview   ... and ParaView 5.11 (pvpython), xvfb and xauth: the test that
+#                              opens output.xmf in ParaView (app.paraview_reads_xdmf) runs instead of
+#                              being skipped (about 1 GB installed)
 #
 # Kokkos comes from Debian's `trilinos` 13.2.0 source package (Debian ships no usable Kokkos binary:
 # libtrilinos-kokkos-dev is Serial-only). Prefixes are cached under $SPSPH_DEPS (default
@@ -14,11 +17,13 @@
 set -euo pipefail
 
 want_cuda=0
+want_paraview=0
 for arg in "$@"; do
   case "$arg" in
     --cuda) want_cuda=1 ;;
-    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
-    *) echo "bootstrap.sh: unknown option '$arg' (expected --cuda)" >&2; exit 2 ;;
+    --with-paraview) want_paraview=1 ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
+    *) echo "bootstrap.sh: unknown option '$arg' (expected --cuda or --with-paraview)" >&2; exit 2 ;;
   esac
 done
 
@@ -34,7 +39,9 @@ sudo_if_needed() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }
 # --- 1. Debian packages -----------------------------------------------------------------------------
 packages=(g++ cmake make pkg-config libeigen3-dev libhdf5-dev hdf5-tools libgtest-dev libgmock-dev
   googletest libbenchmark-dev libtomlplusplus-dev libcli11-dev libspdlog-dev libfmt-dev clang-format
-  dpkg-dev xz-utils)
+  dpkg-dev xz-utils python3-matplotlib python3-h5py python3-numpy)
+# pvpython is in python3-paraview (only recommended by paraview, and recommends are not installed).
+if [ "$want_paraview" -eq 1 ]; then packages+=(paraview python3-paraview xvfb xauth); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -8,6 +8,9 @@ target_include_directories(spsph_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOU
                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # Plain host C++ (no Kokkos): in a CUDA build nvcc_wrapper hands these files straight to the host
 # compiler, which also keeps toml++'s templates away from nvcc (which cannot parse them).
+# core's StressLayout.hpp (plain C++) names the stored stress components; only its include path,
+# not the Kokkos-linked core target.
+target_include_directories(spsph_io PRIVATE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/core/include>)
 target_link_libraries(spsph_io PUBLIC HDF5::HDF5 PRIVATE tomlplusplus::tomlplusplus $<BUILD_INTERFACE:spsph_warnings>)
 if(Kokkos_ENABLE_CUDA)
   target_compile_options(spsph_io PRIVATE --host-only)

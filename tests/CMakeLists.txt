@@ -87,6 +87,13 @@ add_test(NAME app.render_png
          COMMAND ${CMAKE_COMMAND} -DSPSPH=$<TARGET_FILE:spsph> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/render_out
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_render.cmake)
 set_tests_properties(app.render_png PROPERTIES LABELS app)
+# ParaView reads output.xmf: each set one block whose name holds at every time step, ExtractBlock by
+# name non-empty at the last one, named stress/vector components, geometry and values as in
+# output.h5. Skipped (exit 77) without pvpython/xvfb-run (ci/bootstrap.sh --with-paraview).
+add_test(NAME app.paraview_reads_xdmf
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paraview/check_paraview.sh $<TARGET_FILE:spsph>
+                 ${CMAKE_CURRENT_BINARY_DIR}/paraview_out)
+set_tests_properties(app.paraview_reads_xdmf PROPERTIES LABELS app SKIP_RETURN_CODE 77 TIMEOUT 300)
 add_test(NAME app.render_missing_file_fails COMMAND spsph render ${CMAKE_CURRENT_BINARY_DIR}/no_such.h5)
 set_tests_properties(app.render_missing_file_fails PROPERTIES PASS_REGULAR_EXPRESSION "no such file" LABELS app)
 

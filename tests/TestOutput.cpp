@@ -6,6 +6,8 @@
 #include <spsph/io/ProbeWriter.hpp>
 #include <spsph/io/SummaryWriter.hpp>
 
+#include "XdmfReference.hpp"
+
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
@@ -152,28 +154,7 @@ hsize_t link_count(hid_t file, const std::string& group) {
   return info.nlinks;
 }
 
-// ---- XML / JSON checking -----------------------------------------------------------------------
-
-// Every element closes in order (enough to catch a broken writer; not a full XML parser).
-bool tags_balanced(const std::string& xml, std::string& problem) {
-  std::vector<std::string> open;
-  for (std::size_t pos = xml.find('<'); pos != std::string::npos; pos = xml.find('<', pos + 1)) {
-    const std::size_t end = xml.find('>', pos);
-    if (end == std::string::npos) return problem = "unterminated tag", false;
-    const std::string tag = xml.substr(pos + 1, end - pos - 1);
-    if (tag.empty() || tag[0] == '?' || tag[0] == '!') continue;
-    const std::size_t name_end = tag.find_first_of(" \t\n/", tag[0] == '/' ? 1 : 0);
-    if (tag[0] == '/') {
-      const std::string name = tag.substr(1);
-      if (open.empty() || open.back() != name) return problem = "unexpected </" + name + ">", false;
-      open.pop_back();
-    } else if (tag.back() != '/') {
-      open.push_back(tag.substr(0, name_end));
-    }
-  }
-  if (!open.empty()) return problem = "<" + open.back() + "> not closed", false;
-  return true;
-}
+// ---- JSON checking -----------------------------------------------------------------------
 
 // Minimal strict JSON reader: objects, strings, numbers, null, true/false (what summary.json uses).
 struct Json {
@@ -349,71 +330,215 @@ TEST_F(OutputTest, FramesRoundTripThroughHdf5) {
       }
     }
   }
-  // Zero-padded helper copies used by the XDMF index: 2D velocity and 1D position.
-  const std::vector<ParticleFrame> frame1 = sample_frame(1);
-  const Dataset velocity = read_dataset(file, "/xdmf/frames/000001/nodes/velocity");
-  ASSERT_EQ(velocity.dims, (std::vector<hsize_t>{kNodes, 3}));
-  const Dataset position = read_dataset(file, "/xdmf/frames/000001/column/position");
-  ASSERT_EQ(position.dims, (std::vector<hsize_t>{kColumn, 3}));
-  for (std::size_t i = 0; i < kNodes; ++i) {
-    EXPECT_EQ(velocity.values[3 * i + 0], frame1[0].fields[1].values[2 * i + 0]);
-    EXPECT_EQ(velocity.values[3 * i + 1], frame1[0].fields[1].values[2 * i + 1]);
-    EXPECT_EQ(velocity.values[3 * i + 2], 0.0);
-  }
-  for (std::size_t i = 0; i < kColumn; ++i) {
-    EXPECT_EQ(position.values[3 * i + 0], frame1[1].fields[0].values[i]);
-    EXPECT_EQ(position.values[3 * i + 1], 0.0);
-    EXPECT_EQ(position.values[3 * i + 2], 0.0);
+  // The XDMF helpers: connectivity per count, zeros per count that needs them (1D coordinates,
+  // 2D stress), and no copies of any field.
+  EXPECT_EQ(H5Lexists(file, "/xdmf/frames", H5P_DEFAULT), 0);
+  for (const std::size_t count : {kNodes, kColumn}) {
+    SCOPED_TRACE(count);
+    const Dataset ids = read_dataset(file, "/xdmf/connectivity/" + std::to_string(count));
+    ASSERT_EQ(ids.dims, (std::vector<hsize_t>{count}));
+    for (std::size_t i = 0; i < count; ++i) EXPECT_EQ(ids.values[i], static_cast<double>(i));
+    const Dataset zeros = read_dataset(file, "/xdmf/zeros/" + std::to_string(count));
+    ASSERT_EQ(zeros.dims, (std::vector<hsize_t>{count, 1}));
+    EXPECT_EQ(zeros.values, std::vector<double>(count, 0.0));
   }
   H5Fclose(file);
 }
 
-TEST_F(OutputTest, XdmfIndexesEveryDatasetOfTheFinalFile) {
+namespace {
+
+namespace xdmf = spsph::test::xdmf;
+
+/// The Temporal collection of each set (pointers into `root`), checking the layout around them: Xdmf 3.0, one
+/// Domain, one Spatial collection named `stem` holding only Temporal collections.
+std::vector<const xdmf::Element*> temporal_collections(const xdmf::Element& root, const std::string& stem) {
+  EXPECT_EQ(root.tag, "Xdmf");
+  EXPECT_EQ(root.attribute("Version"), "3.0");
+  const xdmf::Element& top = root.one("Domain").one("Grid");
+  EXPECT_EQ(top.attribute("Name"), stem);
+  EXPECT_EQ(top.attribute("GridType"), "Collection");
+  EXPECT_EQ(top.attribute("CollectionType"), "Spatial");
+  const std::vector<const xdmf::Element*> sets = top.all("Grid");
+  for (const xdmf::Element* set : sets) {
+    EXPECT_EQ(set->attribute("GridType"), "Collection");
+    EXPECT_EQ(set->attribute("CollectionType"), "Temporal");
+  }
+  return sets;
+}
+
+/// `values` (count x components) with columns chosen by `columns` (-1: zero).
+std::vector<double> select_columns(const std::vector<double>& values, std::size_t count, int components,
+                                   const std::vector<int>& columns) {
+  std::vector<double> out;
+  for (std::size_t i = 0; i < count; ++i) {
+    for (const int c : columns) out.push_back(c < 0 ? 0.0 : values[i * static_cast<std::size_t>(components) + c]);
+  }
+  return out;
+}
+
+const xdmf::Element& attribute_named(const xdmf::Element& grid, const std::string& name) {
+  for (const xdmf::Element* a : grid.all("Attribute")) {
+    if (a->attribute("Name") == name) return *a;
+  }
+  throw std::runtime_error("no attribute " + name);
+}
+
+// ParaView's symmetric-tensor order xx, yy, zz, xy, yz, xz taken from each dimension's stored
+// stress (StressLayout: 1D xx, yy, zz; 2D xx, yy, xy, zz; 3D xx, yy, zz, xy, yz, xz).
+const std::vector<int> kStressColumns[4] = {{}, {0, 1, 2, -1, -1, -1}, {0, 1, 3, 2, -1, -1}, {0, 1, 2, 3, 4, 5}};
+
+}  // namespace
+
+TEST_F(OutputTest, XdmfIndexKeepsEachSetsNameThroughTime) {
   FrameWriter writer(dir_, "run");
   write_sample(writer);
   writer.close();
   EXPECT_EQ(writer.xdmf_path(), dir_ / "run.xmf");
   const std::string xml = read_text(writer.xdmf_path());
-  ASSERT_FALSE(xml.empty());
-
-  std::string problem;
-  EXPECT_TRUE(tags_balanced(xml, problem)) << problem;
   EXPECT_EQ(xml.find(".partial"), std::string::npos);
-  EXPECT_NE(xml.find("<Xdmf Version=\"3.0\">"), std::string::npos);
-  EXPECT_NE(xml.find("CollectionType=\"Temporal\""), std::string::npos);
-  EXPECT_NE(xml.find("<Time Value=\"0.5\" />"), std::string::npos);
-  EXPECT_NE(xml.find("<Time Value=\"1.25\" />"), std::string::npos);
-  EXPECT_NE(xml.find("<Information Name=\"step\" Value=\"40\" />"), std::string::npos);
-  EXPECT_NE(xml.find("TopologyType=\"Polyvertex\" NumberOfElements=\"5\""), std::string::npos);
-  EXPECT_NE(xml.find("<Geometry GeometryType=\"XY\">"), std::string::npos);
-  EXPECT_NE(xml.find("<Geometry GeometryType=\"XYZ\">"), std::string::npos);
+  const xdmf::Element root = xdmf::parse(xml);
 
-  // Each referenced dataset, with its dimensions, in both frames.
-  const auto ref = [](const std::string& dims, const std::string& path) {
-    return "Dimensions=\"" + dims + "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">run.h5:" + path +
-           "</DataItem>";
-  };
-  for (const std::string frame : {"000000", "000001"}) {
-    SCOPED_TRACE(frame);
-    for (const std::string& expected :
-         {ref("5 2", "/frames/" + frame + "/nodes/position"), ref("5 3", "/xdmf/frames/" + frame + "/nodes/velocity"),
-          ref("5 4", "/frames/" + frame + "/nodes/stress"), ref("5 1", "/frames/" + frame + "/nodes/pressure"),
-          ref("3 3", "/xdmf/frames/" + frame + "/column/position"),
-          ref("3 1", "/frames/" + frame + "/column/density")}) {
-      EXPECT_NE(xml.find(expected), std::string::npos) << expected;
+  // One Temporal collection per set, named after it, in the frame's order; every grid in it has
+  // the set's name (ParaView's XDMF Reader names the block after the collection).
+  const auto sets = temporal_collections(root, "run");
+  ASSERT_EQ(sets.size(), 2u);
+  EXPECT_EQ(sets[0]->attribute("Name"), "nodes");
+  EXPECT_EQ(sets[1]->attribute("Name"), "column");
+  for (std::size_t s = 0; s < sets.size(); ++s) {
+    const auto grids = sets[s]->all("Grid");
+    ASSERT_EQ(grids.size(), 2u);
+    for (int f = 0; f < 2; ++f) {
+      const xdmf::Element& grid = *grids[f];
+      const ParticleFrame set = sample_frame(f)[s];
+      SCOPED_TRACE(set.set + " frame " + std::to_string(f));
+      EXPECT_EQ(grid.attribute("Name"), set.set);
+      EXPECT_EQ(grid.attribute("GridType"), "Uniform");
+      EXPECT_EQ(std::stod(grid.one("Time").attribute("Value")), kTimes[f]);
+      EXPECT_EQ(grid.one("Information").attribute("Name"), "step");
+      EXPECT_EQ(std::stol(grid.one("Information").attribute("Value")), kSteps[f]);
+      const xdmf::Element& topology = grid.one("Topology");
+      EXPECT_EQ(topology.attribute("TopologyType"), "Polyvertex");
+      EXPECT_EQ(topology.attribute("NumberOfElements"), std::to_string(set.count));
+      const xdmf::Values ids = xdmf::evaluate(topology.one("DataItem"), dir_);
+      ASSERT_EQ(ids.data.size(), set.count);
+      for (std::size_t i = 0; i < set.count; ++i) EXPECT_EQ(ids.data[i], static_cast<double>(i));
+
+      // Geometry: 2D positions as stored (XY); 1D x as stored and y = z = 0 (X_Y_Z).
+      const xdmf::Element& geometry = grid.one("Geometry");
+      const auto coordinates = geometry.all("DataItem");
+      if (set.dim == 2) {
+        EXPECT_EQ(geometry.attribute("GeometryType"), "XY");
+        ASSERT_EQ(coordinates.size(), 1u);
+        EXPECT_EQ(xdmf::evaluate(*coordinates[0], dir_).data, set.fields[0].values);
+      } else {
+        EXPECT_EQ(geometry.attribute("GeometryType"), "X_Y_Z");
+        ASSERT_EQ(coordinates.size(), 3u);
+        EXPECT_EQ(xdmf::evaluate(*coordinates[0], dir_).data, set.fields[0].values);
+        EXPECT_EQ(xdmf::evaluate(*coordinates[1], dir_).data, std::vector<double>(set.count, 0.0));
+        EXPECT_EQ(xdmf::evaluate(*coordinates[2], dir_).data, std::vector<double>(set.count, 0.0));
+      }
+
+      // Every other field once, with the type and values ParaView reads correctly.
+      EXPECT_EQ(grid.all("Attribute").size(), set.fields.size() - 1);
+      for (std::size_t k = 1; k < set.fields.size(); ++k) {
+        const FieldBlock& field = set.fields[k];
+        SCOPED_TRACE(field.name);
+        const xdmf::Element& attribute = attribute_named(grid, field.name);
+        EXPECT_EQ(attribute.attribute("Center"), "Node");
+        const xdmf::Values shown = xdmf::evaluate(attribute.one("DataItem"), dir_);
+        EXPECT_EQ(shown.rows, set.count);
+        if (field.name == "stress") {
+          EXPECT_EQ(attribute.attribute("AttributeType"), "Matrix");
+          EXPECT_EQ(attribute.one("Information").attribute("Value"), "xx yy zz xy yz xz");
+          EXPECT_EQ(shown.columns, 6u);
+          EXPECT_EQ(shown.data, select_columns(field.values, set.count, 4, kStressColumns[2]));
+        } else if (field.name == "velocity") {  // 2D: as stored, the reader pads it
+          EXPECT_EQ(attribute.attribute("AttributeType"), "Vector");
+          EXPECT_EQ(shown.columns, 2u);
+          EXPECT_EQ(shown.data, field.values);
+        } else {
+          EXPECT_EQ(attribute.attribute("AttributeType"), "Scalar");
+          EXPECT_EQ(shown.columns, 1u);
+          EXPECT_EQ(shown.data, field.values);
+        }
+      }
     }
   }
-  EXPECT_NE(xml.find("Dimensions=\"5\" NumberType=\"Int\" Precision=\"8\" Format=\"HDF\">run.h5:/xdmf/connectivity/5<"),
-            std::string::npos);
-  EXPECT_NE(xml.find("<Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">"), std::string::npos);
-  EXPECT_NE(xml.find("<Attribute Name=\"stress\" AttributeType=\"Matrix\" Center=\"Node\">"), std::string::npos);
-  EXPECT_NE(xml.find("<Attribute Name=\"pressure\" AttributeType=\"Scalar\" Center=\"Node\">"), std::string::npos);
-  EXPECT_EQ(xml.find("Name=\"position\""), std::string::npos);  // the geometry, not an attribute
 
   // Exactly the two final files, nothing left over.
   std::vector<std::string> names = files();
   std::sort(names.begin(), names.end());
   EXPECT_EQ(names, (std::vector<std::string>{"run.h5", "run.xmf"}));
+}
+
+TEST_F(OutputTest, XdmfShowsStressAndVectorsInEachDimension) {
+  // One set per dimension: stress (StressLayout's count), a Vector of `dim` components.
+  constexpr std::size_t n = 4;
+  std::vector<ParticleFrame> sets;
+  for (int dim = 1; dim <= 3; ++dim) {
+    const int stress = dim == 1 ? 3 : dim == 2 ? 4 : 6;
+    ParticleFrame set{"set" + std::to_string(dim) + "d", dim, n, {}};
+    set.fields = {{"position", dim, sample_values(n * dim, 10.0 * dim)},
+                  {"velocity", dim, sample_values(n * dim, 20.0 * dim), spsph::io::FieldKind::Vector},
+                  {"stress", stress, sample_values(n * stress, 30.0 * dim), spsph::io::FieldKind::Components}};
+    sets.push_back(set);
+  }
+  FrameWriter writer(dir_);
+  writer.write_frame(3, 0.75, sets);
+  writer.close();
+  const std::string xml = read_text(writer.xdmf_path());
+  const xdmf::Element root = xdmf::parse(xml);
+  const auto collections = temporal_collections(root, "output");
+  ASSERT_EQ(collections.size(), 3u);
+  for (int dim = 1; dim <= 3; ++dim) {
+    const ParticleFrame& set = sets[dim - 1];
+    SCOPED_TRACE(set.set);
+    const xdmf::Element& grid = collections[dim - 1]->one("Grid");
+    const xdmf::Element& velocity = attribute_named(grid, "velocity");
+    EXPECT_EQ(velocity.attribute("AttributeType"), "Vector");
+    const xdmf::Values v = xdmf::evaluate(velocity.one("DataItem"), dir_);
+    // 1D: joined with zeros to 3 components (ParaView misreads a 1-component Vector); 2D: as
+    // stored (ParaView pads it); 3D: as stored.
+    const std::vector<int> shown = dim == 1   ? std::vector<int>{0, -1, -1}
+                                   : dim == 2 ? std::vector<int>{0, 1}
+                                              : std::vector<int>{0, 1, 2};
+    EXPECT_EQ(v.columns, shown.size());
+    EXPECT_EQ(v.data, select_columns(set.fields[1].values, n, dim, shown));
+
+    const xdmf::Element& stress = attribute_named(grid, "stress");
+    EXPECT_EQ(stress.attribute("AttributeType"), "Matrix");
+    const xdmf::Values s = xdmf::evaluate(stress.one("DataItem"), dir_);
+    EXPECT_EQ(s.columns, 6u);
+    EXPECT_EQ(s.data, select_columns(set.fields[2].values, n, set.fields[2].components, kStressColumns[dim]));
+  }
+  // 3D stress is stored in ParaView's order already: referenced as stored, nothing joined.
+  EXPECT_NE(xml.find("Dimensions=\"4 6\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">output.h5:/frames/"
+                     "000000/set3d/stress<"),
+            std::string::npos);
+}
+
+TEST_F(OutputTest, XdmfLeavesOutEmptySetsButKeepsTheirName) {
+  // "late" has no particles in frame 0 and 2 in frame 1; "never" is always empty.
+  FrameWriter writer(dir_);
+  for (int f = 0; f < 2; ++f) {
+    const std::size_t late_count = f == 0 ? 0 : 2;
+    ParticleFrame late{"late", 2, late_count, {{"position", 2, sample_values(late_count * 2, f)}}};
+    ParticleFrame never{"never", 2, 0, {{"position", 2, {}}}};
+    std::vector<ParticleFrame> frame = sample_frame(f);
+    frame.insert(frame.begin(), {late, never});
+    writer.write_frame(kSteps[f], kTimes[f], frame);
+  }
+  writer.close();
+  const xdmf::Element root = xdmf::parse(read_text(writer.xdmf_path()));
+  const auto collections = temporal_collections(root, "output");
+  ASSERT_EQ(collections.size(), 3u);  // first appearance with particles: nodes, column (frame 0), late
+  EXPECT_EQ(collections[0]->attribute("Name"), "nodes");
+  EXPECT_EQ(collections[1]->attribute("Name"), "column");
+  EXPECT_EQ(collections[2]->attribute("Name"), "late");
+  const auto late = collections[2]->all("Grid");
+  ASSERT_EQ(late.size(), 1u);
+  EXPECT_EQ(late[0]->attribute("Name"), "late");
+  EXPECT_EQ(std::stod(late[0]->one("Time").attribute("Value")), kTimes[1]);
 }
 
 TEST_F(OutputTest, FieldKindOverridesTheXdmfPresentation) {
@@ -427,7 +552,8 @@ TEST_F(OutputTest, FieldKindOverridesTheXdmfPresentation) {
   const std::string xml = read_text(writer.xdmf_path());
   EXPECT_NE(xml.find("<Attribute Name=\"voigt\" AttributeType=\"Matrix\""), std::string::npos);
   EXPECT_NE(xml.find("<Attribute Name=\"force\" AttributeType=\"Vector\""), std::string::npos);
-  EXPECT_NE(xml.find("output.h5:/frames/000000/sp/force<"), std::string::npos);  // already 3D: no padded copy
+  EXPECT_NE(xml.find("output.h5:/frames/000000/sp/force<"), std::string::npos);  // already 3D: as stored
+  EXPECT_EQ(xml.find("Function"), std::string::npos);                            // nothing to join: no zeros either
 }
 
 TEST_F(OutputTest, AbandonedFrameWriterLeavesNoFiles) {
@@ -485,6 +611,13 @@ TEST_F(OutputTest, InconsistentFramesThrowNamingTheField) {
   bad[0].fields.erase(bad[0].fields.begin());  // no position
   message = message_of(bad);
   EXPECT_NE(message.find("'position'"), std::string::npos) << message;
+
+  bad = sample_frame(0);
+  bad[0].fields[2].components = 3;  // 2D stress with 3 components (StressLayout<2> has 4)
+  bad[0].fields[2].values.resize(kNodes * 3);
+  message = message_of(bad);
+  EXPECT_NE(message.find("'stress'"), std::string::npos) << message;
+  EXPECT_NE(message.find("expected 4"), std::string::npos) << message;
 
   bad = sample_frame(0);
   bad[0].fields[2].name = "a/b";

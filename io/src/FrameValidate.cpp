@@ -62,6 +62,10 @@ void validate_frame(const std::vector<ParticleFrame>& sets) {
           throw std::runtime_error(in_field + std::to_string(field.components) +
                                    " components, expected dim = " + std::to_string(set.dim));
         }
+      } else if (field.name == "stress" && field.components != stress_components(set.dim)) {
+        throw std::runtime_error(in_field + std::to_string(field.components) + " components, expected " +
+                                 std::to_string(stress_components(set.dim)) + " in " + std::to_string(set.dim) +
+                                 "D (StressLayout)");
       } else if (field.kind == FieldKind::Vector && field.components > 3) {
         throw std::runtime_error(in_field + "a Vector field has at most 3 components, got " +
                                  std::to_string(field.components));

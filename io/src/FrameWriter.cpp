@@ -21,9 +21,10 @@ namespace fs = std::filesystem;
 using detail::check;
 using detail::checked;
 using detail::connectivity_path;
+using detail::DataView;
 using detail::FrameIndex;
 using detail::Handle;
-using detail::pad_to_3;
+using detail::kZeroColumn;
 using detail::present;
 using detail::Presentation;
 using detail::QuietErrors;
@@ -32,6 +33,7 @@ using detail::validate_frame;
 using detail::write_scalar_attribute;
 using detail::write_string_attribute;
 using detail::xdmf_index;
+using detail::zeros_path;
 
 namespace {
 
@@ -55,6 +57,7 @@ struct FrameWriter::Impl {
   Handle lcpl;  // link creation: make intermediate groups
   std::vector<FrameIndex> frames;
   std::set<std::size_t> connectivity;  // counts whose /xdmf/connectivity/<count> exists
+  std::set<std::size_t> zeros;         // counts whose /xdmf/zeros/<count> exists
   bool closed = false;
 
   Impl() = default;
@@ -106,11 +109,26 @@ struct FrameWriter::Impl {
     H5Ldelete(file.get(), path.c_str(), H5P_DEFAULT);
   }
 
-  /// Writes one set of a frame: its group and datasets under `frame_path`, zero-padded copies under
-  /// `aux_path`, and the connectivity for its count unless one exists (then adding the count to
-  /// `new_counts`, which the caller unlinks should the frame fail). Returns what the index needs.
-  SetIndex write_set(const ParticleFrame& set, const std::string& frame_path, const std::string& aux_path,
-                     std::vector<std::size_t>& new_counts) {
+  /// Helper data the index of a set with `count` particles refers to, written once per count:
+  /// `path`, `count` values `fill(i)` of shape (count) (rank 1) or (count, 1) (rank 2), unless
+  /// `written` has the count. A count newly written is added to `written` and to `new_counts`,
+  /// which the caller unlinks should the frame fail.
+  template <class T, class Fill>
+  void write_helper_once(const std::string& path, std::size_t count, int rank, hid_t file_type, hid_t mem_type,
+                         Fill fill, std::set<std::size_t>& written, std::vector<std::size_t>& new_counts) {
+    if (count == 0 || written.count(count) > 0) return;
+    new_counts.push_back(count);
+    std::vector<T> values(count);
+    for (std::size_t i = 0; i < count; ++i) values[i] = fill(i);
+    const hsize_t dims[2] = {static_cast<hsize_t>(count), 1};
+    write_dataset(path, file_type, mem_type, dims, rank, values.data());
+    written.insert(count);
+  }
+
+  /// Writes one set of a frame (its group and datasets under `frame_path`) and the helper data its
+  /// index needs (see write_helper_once). Returns what the index needs.
+  SetIndex write_set(const ParticleFrame& set, const std::string& frame_path,
+                     std::vector<std::size_t>& new_connectivity, std::vector<std::size_t>& new_zeros) {
     const std::string set_path = frame_path + "/" + set.set;
     Handle group = create_group(set_path);
     const std::int32_t dim = set.dim;
@@ -122,33 +140,24 @@ struct FrameWriter::Impl {
     for (const FieldBlock& field : set.fields) {
       const std::string path = set_path + "/" + field.name;
       write_matrix(path, field.values, set.count, field.components);
-      const std::string padded_path = aux_path + "/" + set.set + "/" + field.name;
+      const detail::DataRef stored{path, set.count, field.components};
       if (field.name == "position") {
-        if (set.dim == 1) {
-          write_matrix(padded_path, pad_to_3(field.values, set.count, 1), set.count, 3);
-          set_index.geometry = {padded_path, set.count, 3};
-          set_index.geometry_type = "XYZ";
-        } else {
-          set_index.geometry = {path, set.count, set.dim};
-          set_index.geometry_type = set.dim == 2 ? "XY" : "XYZ";
-        }
+        set_index.geometry_type = set.dim == 1 ? "X_Y_Z" : set.dim == 2 ? "XY" : "XYZ";
+        set_index.geometry.push_back({stored, {}});
+        // 1D: the x coordinates as stored, y and z zero.
+        if (set.dim == 1) set_index.geometry.insert(set_index.geometry.end(), 2, DataView{stored, {kZeroColumn}});
         continue;
       }
       const Presentation p = present(field, set.dim);
-      if (p.pad) {
-        write_matrix(padded_path, pad_to_3(field.values, set.count, field.components), set.count, 3);
-        set_index.attributes.push_back({field.name, p.type, {padded_path, set.count, 3}});
-      } else {
-        set_index.attributes.push_back({field.name, p.type, {path, set.count, field.components}});
-      }
+      set_index.attributes.push_back({field.name, p.type, {stored, p.columns}, p.component_names});
     }
-    if (set.count > 0 && connectivity.count(set.count) == 0) {
-      new_counts.push_back(set.count);
-      std::vector<std::int64_t> ids(set.count);
-      for (std::size_t i = 0; i < set.count; ++i) ids[i] = static_cast<std::int64_t>(i);
-      const hsize_t dims[1] = {static_cast<hsize_t>(set.count)};
-      write_dataset(connectivity_path(set.count), H5T_STD_I64LE, H5T_NATIVE_INT64, dims, 1, ids.data());
-      connectivity.insert(set.count);
+    write_helper_once<std::int64_t>(
+        connectivity_path(set.count), set.count, 1, H5T_STD_I64LE, H5T_NATIVE_INT64,
+        [](std::size_t i) { return static_cast<std::int64_t>(i); }, connectivity, new_connectivity);
+    if (set_index.uses_zeros()) {
+      write_helper_once<double>(
+          zeros_path(set.count), set.count, 2, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, [](std::size_t) { return 0.0; },
+          zeros, new_zeros);
     }
     return set_index;
   }
@@ -195,23 +204,26 @@ void FrameWriter::write_frame(long step, double time, const std::vector<Particle
   index.time = time;
   index.group = frame_group_name(w.frames.size());
   const std::string frame_path = "/frames/" + index.group;
-  const std::string aux_path = "/xdmf/frames/" + index.group;
-  std::vector<std::size_t> new_counts;
+  std::vector<std::size_t> new_connectivity, new_zeros;
   try {
     Handle frame = w.create_group(frame_path);
     const std::int64_t step64 = step;
     write_scalar_attribute(frame.get(), "time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &time, w.temp());
     write_scalar_attribute(frame.get(), "step", H5T_STD_I64LE, H5T_NATIVE_INT64, &step64, w.temp());
-    for (const ParticleFrame& set : sets) index.sets.push_back(w.write_set(set, frame_path, aux_path, new_counts));
+    for (const ParticleFrame& set : sets)
+      index.sets.push_back(w.write_set(set, frame_path, new_connectivity, new_zeros));
     check(frame.reset(), w.temp(), "closing group '" + frame_path + "'");
     check(H5Fflush(w.file.get(), H5F_SCOPE_LOCAL), w.temp(), "flushing frame " + index.group);
   } catch (...) {
     // Unlink the half-written frame: it is not indexed, and the next frame reuses its name.
     w.unlink_if_present(frame_path);
-    w.unlink_if_present(aux_path);
-    for (const std::size_t count : new_counts) {
+    for (const std::size_t count : new_connectivity) {
       w.unlink_if_present(connectivity_path(count));
       w.connectivity.erase(count);
+    }
+    for (const std::size_t count : new_zeros) {
+      w.unlink_if_present(zeros_path(count));
+      w.zeros.erase(count);
     }
     H5Eclear2(H5E_DEFAULT);
     throw;

@@ -7,15 +7,28 @@
 //   /frames/<k>/                      k = 000000, 000001, ...; attributes "time" (double), "step" (int64)
 //   /frames/<k>/<set>/                attribute "dim" (int32)
 //   /frames/<k>/<set>/<field>         one dataset per FieldBlock, including "position" (count, dim)
-//   /xdmf/...                         helper data for the XDMF index only (not field data):
-//     /xdmf/connectivity/<count>      int64 0..count-1, the Polyvertex connectivity (one per count)
-//     /xdmf/frames/<k>/<set>/<field>  (count, 3) zero-padded copies of 1D positions and of vectors
-//                                     with fewer than 3 components (ParaView needs XYZ vectors)
+//   /xdmf/...                         helper data for the XDMF index only, one per particle count:
+//     /xdmf/connectivity/<count>      int64 0..count-1, the Polyvertex connectivity
+//     /xdmf/zeros/<count>             (count, 1) zeros, the missing components of what the index
+//                                     shows with 3 or 6 (1D coordinates and vectors, 1D/2D stress)
+// Every field is stored once, as given: the index shows the padded forms ParaView needs by joining
+// stored columns with the zeros (XDMF Function JOIN of HyperSlabs), not by storing copies.
 //
-// XDMF: a Temporal collection of frames; each frame a Spatial collection with one Uniform grid per
-// set: Polyvertex topology, Geometry XY (2D, position as stored), XYZ (3D) or XYZ from the padded
-// copy (1D); per field one node-centred Attribute (see FieldKind). Sets with no particles are left
-// out of the index (XDMF readers reject empty grids) but are still stored in HDF5.
+// The field named "stress" is the stress in the component order of spsph/core/StressLayout.hpp
+// (1D: xx, yy, zz; 2D: xx, yy, xy, zz; 3D: xx, yy, zz, xy, yz, xz) and must have that many
+// components.
+//
+// XDMF: a Spatial collection (named after the stem) with one Temporal collection per set, named
+// after the set, holding one Uniform grid per frame in which the set has particles: ParaView's
+// XDMF Reader names each block after its Temporal collection, so block `nodes` is the nodes at
+// every time step (Multiblock Inspector, ExtractBlock by name). Each grid: Polyvertex topology;
+// Geometry XY (2D, position as stored), XYZ (3D) or X_Y_Z (1D: x as stored, y = z = 0); per field
+// one node-centred Attribute (see FieldKind): the stress as a 6-column Matrix in ParaView's
+// symmetric-tensor order xx, yy, zz, xy, yz, xz (ParaView names them XX ... XZ), a 2-component
+// Vector as stored (the reader pads it to 3), a 1-component one joined with zeros. Sets with no
+// particles in a frame are left out of that frame (XDMF readers reject empty grids) but are still
+// stored in HDF5. Read with ParaView's "XDMF Reader" (ParaView 5.11's Xdmf3 readers skip the
+// JOINed arrays and do not name the blocks).
 
 #include <cstddef>
 #include <filesystem>
@@ -26,10 +39,11 @@
 namespace spsph::io {
 
 /// How a field is presented in the XDMF index (the HDF5 data is the same either way).
+/// (A field named "stress" is always the stress tensor, whatever its kind; see above.)
 enum class FieldKind {
   Auto,        // 1 -> Scalar; 3, or `dim` in 2D -> Vector; 9 -> Tensor; otherwise Matrix
-  Vector,      // 1..3 components, zero-padded to a 3-component Vector
-  Components,  // 1 -> Scalar, otherwise Matrix: components are not a spatial vector (e.g. Voigt stress)
+  Vector,      // 1..3 components, shown as a 3-component Vector (missing components zero)
+  Components,  // 1 -> Scalar, otherwise Matrix: components are not a spatial vector
 };
 
 struct FieldBlock {
