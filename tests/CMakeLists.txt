@@ -94,6 +94,18 @@ add_test(NAME app.paraview_reads_xdmf
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paraview/check_paraview.sh $<TARGET_FILE:spsph>
                  ${CMAKE_CURRENT_BINARY_DIR}/paraview_out)
 set_tests_properties(app.paraview_reads_xdmf PROPERTIES LABELS app SKIP_RETURN_CODE 77 TIMEOUT 300)
+# tools/plot_run.py draws a short run's plots (valid, non-trivial PNGs) and refuses what is no run
+# output. Skipped (exit 77) where Python lacks matplotlib/h5py/numpy. Debian's python3 first:
+# another python3 on PATH (pyenv, venv) may lack the Debian modules.
+find_program(SPSPH_PYTHON3 NAMES python3 HINTS /usr/bin)
+set(spsph_python3 python3)  # none found: the test finds none either, and is skipped
+if(SPSPH_PYTHON3)
+  set(spsph_python3 ${SPSPH_PYTHON3})
+endif()
+add_test(NAME app.plot_run_draws_pngs
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plots/check_plot_run.sh ${spsph_python3} $<TARGET_FILE:spsph>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/plot_run_out)
+set_tests_properties(app.plot_run_draws_pngs PROPERTIES LABELS app SKIP_RETURN_CODE 77 TIMEOUT 300)
 add_test(NAME app.render_missing_file_fails COMMAND spsph render ${CMAKE_CURRENT_BINARY_DIR}/no_such.h5)
 set_tests_properties(app.render_missing_file_fails PROPERTIES PASS_REGULAR_EXPRESSION "no such file" LABELS app)
 
