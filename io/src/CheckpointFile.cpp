@@ -138,33 +138,25 @@ struct CheckpointReader::Impl {
     throw CheckpointError("'" + path.string() + "' " + problem);
   }
 
-  bool has_attribute(const char* name) const { return H5Aexists(h5.get(), name) > 0; }
-
   std::string string_attribute(const char* name) const {
-    if (!has_attribute(name)) refuse(std::string("is not an spsph checkpoint (no attribute '") + name + "')");
-    Handle attr = checked(H5Aopen(h5.get(), name, H5P_DEFAULT), H5Aclose, path, std::string("reading ") + name);
-    Handle type = checked(H5Aget_type(attr.get()), H5Tclose, path, std::string("reading ") + name);
-    if (H5Tget_class(type.get()) != H5T_STRING || H5Tis_variable_str(type.get()) > 0)
-      refuse(std::string("has a damaged attribute '") + name + "'");
-    std::string value(H5Tget_size(type.get()), '\0');
-    check(H5Aread(attr.get(), type.get(), value.data()), path, std::string("reading ") + name);
-    value.resize(value.find('\0') == std::string::npos ? value.size() : value.find('\0'));
-    return value;
+    if (!detail::has_attribute(h5.get(), name))
+      refuse(std::string("is not an spsph checkpoint (no attribute '") + name + "')");
+    return detail::read_string_attribute(h5.get(), name, path);
   }
 
   template <class T>
   T number_attribute(const char* name, hid_t mem_type) const {
-    if (!has_attribute(name)) refuse(std::string("is not an spsph checkpoint (no attribute '") + name + "')");
-    Handle attr = checked(H5Aopen(h5.get(), name, H5P_DEFAULT), H5Aclose, path, std::string("reading ") + name);
+    if (!detail::has_attribute(h5.get(), name))
+      refuse(std::string("is not an spsph checkpoint (no attribute '") + name + "')");
     T value{};
-    check(H5Aread(attr.get(), mem_type, &value), path, std::string("reading ") + name);
+    detail::read_scalar_attribute(h5.get(), name, mem_type, &value, path);
     return value;
   }
 
   template <class T>
   void read(const std::string& name, std::vector<T>& values, std::size_t rows, std::size_t columns) const {
     const std::string where = dataset_path(name), what = "reading " + name;
-    if (!path_exists(where))
+    if (!detail::path_exists(h5.get(), where))
       throw CheckpointMismatch("the checkpoint has no " + name + " (it was written by a run of another set-up)");
     Handle set = checked(H5Dopen2(h5.get(), where.c_str(), H5P_DEFAULT), H5Dclose, path, what);
     Handle space = checked(H5Dget_space(set.get()), H5Sclose, path, what);
@@ -179,14 +171,6 @@ struct CheckpointReader::Impl {
     if (!values.empty())
       check(H5Dread(set.get(), native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), path, what);
   }
-
-  /// Whether every group on the way to `where` and `where` itself exist (H5Lexists needs that).
-  bool path_exists(const std::string& where) const {
-    std::size_t pos = 0;
-    while ((pos = where.find('/', pos + 1)) != std::string::npos)
-      if (H5Lexists(h5.get(), where.substr(0, pos).c_str(), H5P_DEFAULT) <= 0) return false;
-    return H5Lexists(h5.get(), where.c_str(), H5P_DEFAULT) > 0;
-  }
 };
 
 CheckpointReader::CheckpointReader(const fs::path& path) : impl_(std::make_unique<Impl>()) {
@@ -199,7 +183,7 @@ CheckpointReader::CheckpointReader(const fs::path& path) : impl_(std::make_uniqu
   if (id < 0) impl_->refuse("cannot be opened (damaged?)");
   impl_->h5 = Handle(id, H5Fclose);
   auto& info = impl_->info;
-  if (!impl_->has_attribute("spsph_checkpoint_format")) impl_->refuse("is not an spsph checkpoint");
+  if (!detail::has_attribute(impl_->h5.get(), "spsph_checkpoint_format")) impl_->refuse("is not an spsph checkpoint");
   info.format = impl_->number_attribute<std::int32_t>("spsph_checkpoint_format", H5T_NATIVE_INT32);
   info.spsph_version = impl_->string_attribute("spsph_version");
   if (info.format != checkpoint_format)

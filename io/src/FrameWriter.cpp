@@ -94,19 +94,16 @@ struct FrameWriter::Impl {
     write_dataset(path, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, dims, 2, values.data());
   }
 
+  /// The FieldKind of a stored field, so that copy_frames_from can present it the same way.
+  void write_field_kind(const std::string& path, FieldKind kind) {
+    Handle dataset = checked(H5Dopen2(file.get(), path.c_str(), H5P_DEFAULT), H5Dclose, temp(), "opening " + path);
+    const auto value = static_cast<std::int32_t>(kind);
+    write_scalar_attribute(dataset.get(), "kind", H5T_STD_I32LE, H5T_NATIVE_INT32, &value, temp());
+  }
+
   // Best effort removal of a half-written object, so a retry can reuse its name.
   void unlink_if_present(const std::string& path) {
-    // H5Lexists fails (rather than returning false) when a parent is missing: test each prefix.
-    std::string prefix;
-    std::size_t start = 1;
-    while (true) {
-      const std::size_t slash = path.find('/', start);
-      prefix = path.substr(0, slash);
-      if (H5Lexists(file.get(), prefix.c_str(), H5P_DEFAULT) <= 0) return;
-      if (slash == std::string::npos) break;
-      start = slash + 1;
-    }
-    H5Ldelete(file.get(), path.c_str(), H5P_DEFAULT);
+    if (detail::path_exists(file.get(), path)) H5Ldelete(file.get(), path.c_str(), H5P_DEFAULT);
   }
 
   /// Helper data the index of a set with `count` particles refers to, written once per count:
@@ -133,6 +130,9 @@ struct FrameWriter::Impl {
     Handle group = create_group(set_path);
     const std::int32_t dim = set.dim;
     write_scalar_attribute(group.get(), "dim", H5T_STD_I32LE, H5T_NATIVE_INT32, &dim, temp());
+    std::string field_names;
+    for (const FieldBlock& field : set.fields) field_names += field.name + "\n";
+    write_string_attribute(group.get(), "fields", field_names, temp());
 
     SetIndex set_index;
     set_index.name = set.set;
@@ -140,6 +140,7 @@ struct FrameWriter::Impl {
     for (const FieldBlock& field : set.fields) {
       const std::string path = set_path + "/" + field.name;
       write_matrix(path, field.values, set.count, field.components);
+      write_field_kind(path, field.kind);
       const detail::DataRef stored{path, set.count, field.components};
       if (field.name == "position") {
         set_index.geometry_type = set.dim == 1 ? "X_Y_Z" : set.dim == 2 ? "XY" : "XYZ";
@@ -210,6 +211,9 @@ void FrameWriter::write_frame(long step, double time, const std::vector<Particle
     const std::int64_t step64 = step;
     write_scalar_attribute(frame.get(), "time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &time, w.temp());
     write_scalar_attribute(frame.get(), "step", H5T_STD_I64LE, H5T_NATIVE_INT64, &step64, w.temp());
+    std::string set_names;
+    for (const ParticleFrame& set : sets) set_names += set.set + "\n";
+    write_string_attribute(frame.get(), "sets", set_names, w.temp());
     for (const ParticleFrame& set : sets)
       index.sets.push_back(w.write_set(set, frame_path, new_connectivity, new_zeros));
     check(frame.reset(), w.temp(), "closing group '" + frame_path + "'");

@@ -63,4 +63,32 @@ void write_scalar_attribute(hid_t object, const char* name, hid_t file_type, hid
   check(H5Awrite(attr.get(), mem_type, value), file, what);
 }
 
+bool has_attribute(hid_t object, const char* name) { return H5Aexists(object, name) > 0; }
+
+std::string read_string_attribute(hid_t object, const char* name, const fs::path& file) {
+  const std::string what = std::string("reading attribute '") + name + "'";
+  if (!has_attribute(object, name)) throw std::runtime_error("'" + file.string() + "' has no attribute '" + name + "'");
+  Handle attr = checked(H5Aopen(object, name, H5P_DEFAULT), H5Aclose, file, what);
+  Handle type = checked(H5Aget_type(attr.get()), H5Tclose, file, what);
+  if (H5Tget_class(type.get()) != H5T_STRING || H5Tis_variable_str(type.get()) > 0)
+    throw std::runtime_error("'" + file.string() + "': attribute '" + name + "' is not a fixed-length string");
+  std::string value(H5Tget_size(type.get()), '\0');
+  check(H5Aread(attr.get(), type.get(), value.data()), file, what);
+  if (const auto end = value.find('\0'); end != std::string::npos) value.resize(end);
+  return value;
+}
+
+void read_scalar_attribute(hid_t object, const char* name, hid_t mem_type, void* value, const fs::path& file) {
+  const std::string what = std::string("reading attribute '") + name + "'";
+  if (!has_attribute(object, name)) throw std::runtime_error("'" + file.string() + "' has no attribute '" + name + "'");
+  Handle attr = checked(H5Aopen(object, name, H5P_DEFAULT), H5Aclose, file, what);
+  check(H5Aread(attr.get(), mem_type, value), file, what);
+}
+
+bool path_exists(hid_t file, const std::string& path) {
+  for (std::size_t pos = path.find('/', 1); pos != std::string::npos; pos = path.find('/', pos + 1))
+    if (H5Lexists(file, path.substr(0, pos).c_str(), H5P_DEFAULT) <= 0) return false;
+  return H5Lexists(file, path.c_str(), H5P_DEFAULT) > 0;
+}
+
 }  // namespace spsph::io::detail

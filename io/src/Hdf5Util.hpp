@@ -71,4 +71,15 @@ void write_string_attribute(hid_t object, const char* name, const std::string& v
 void write_scalar_attribute(hid_t object, const char* name, hid_t file_type, hid_t mem_type, const void* value,
                             const std::filesystem::path& file);
 
+/// Whether `object` has the attribute.
+bool has_attribute(hid_t object, const char* name);
+/// A fixed-length string attribute as written by write_string_attribute; `fail`s if it is missing
+/// or of another type.
+std::string read_string_attribute(hid_t object, const char* name, const std::filesystem::path& file);
+/// A scalar attribute read as `mem_type` into `value`; `fail`s if it is missing.
+void read_scalar_attribute(hid_t object, const char* name, hid_t mem_type, void* value,
+                           const std::filesystem::path& file);
+/// Whether every link on the way to `path` (absolute) exists (H5Lexists fails on a missing parent).
+bool path_exists(hid_t file, const std::string& path);
+
 }  // namespace spsph::io::detail

@@ -145,7 +145,8 @@ RunResult run(const io::CaseConfig& config, const RunOptions& options) {
                                                       : options.overwrite ? Start::Overwrite
                                                                           : Start::Fresh);
   const auto& dir = directory.path();
-  io::FrameWriter frames(dir, "output");
+  io::FrameWriter frames = continued ? io::continue_frames(dir, "output", *continued / "output.h5", loop.frames)
+                                     : io::FrameWriter(dir, "output");
   probes.open(dir, continued);
   if (flow) flow->open(dir, continued);
 

@@ -77,6 +77,7 @@ restart_case() {  # CASE STEPS
   "$spsph" run --restart halves/checkpoint.h5 --max-steps "$steps" --quiet
   no_partials halves
   diff <(digest_of whole) <(digest_of halves) > digest.diff || { head -40 digest.diff >&2; fail "$case: restarted run differs"; }
+  cmp whole/output.xmf halves/output.xmf || fail "$case: the restarted run's XDMF index differs"
   echo "$1: run to $steps steps and run to $half + restart to $steps agree bitwise" \
     "($(($(wc -l < whole/probes.csv) - 1)) probe rows, $(($(wc -l < whole/flow.csv) - 1)) flow rows)"
 }
@@ -111,6 +112,7 @@ interrupted() {  # SIGNAL EXIT_CODE
   "$spsph" run --restart stopped/checkpoint.h5 --max-steps "$until" --quiet
   "$spsph" run "$case" --max-steps "$until" --out whole --quiet
   diff <(digest_of whole) <(digest_of stopped) > digest.diff || { head -40 digest.diff >&2; fail "SIG$sig: restarted run differs"; }
+  cmp whole/output.xmf stopped/output.xmf || fail "SIG$sig: the restarted run's XDMF index differs"
   echo "SIG$sig at step $at: exit $rc, summary interrupted, restart to step $until agrees bitwise with an unstopped run"
 }
 

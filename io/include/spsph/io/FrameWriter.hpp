@@ -4,9 +4,11 @@
 //
 // HDF5 layout (every dataset double, shape (count, components), particle-major):
 //   /                                 attribute "spsph_format" = "1" (string)
-//   /frames/<k>/                      k = 000000, 000001, ...; attributes "time" (double), "step" (int64)
-//   /frames/<k>/<set>/                attribute "dim" (int32)
-//   /frames/<k>/<set>/<field>         one dataset per FieldBlock, including "position" (count, dim)
+//   /frames/<k>/                      k = 000000, 000001, ...; attributes "time" (double), "step" (int64),
+//                                     "sets" (the set names in order, one per line)
+//   /frames/<k>/<set>/                attributes "dim" (int32), "fields" (field names in order, one per line)
+//   /frames/<k>/<set>/<field>         one dataset per FieldBlock, including "position" (count, dim);
+//                                     attribute "kind" (int32: the FieldKind)
 //   /xdmf/...                         helper data for the XDMF index only, one per particle count:
 //     /xdmf/connectivity/<count>      int64 0..count-1, the Polyvertex connectivity
 //     /xdmf/zeros/<count>             (count, 1) zeros, the missing components of what the index
@@ -60,6 +62,14 @@ struct ParticleFrame {
   std::vector<FieldBlock> fields;  // must contain "position" with `dim` components
 };
 
+class FrameWriter;
+
+/// The frames writer of a restarted run: a new `<stem>.h5.partial` in `directory` holding the first
+/// `frames` frames of `previous` (FrameWriter::copy_frames_from). `previous` may be the run's own
+/// output in `directory`, final or still `.partial` (it is read before it is replaced).
+FrameWriter continue_frames(const std::filesystem::path& directory, const std::string& stem,
+                            const std::filesystem::path& previous, std::size_t frames);
+
 class FrameWriter {
  public:
   /// Creates `directory` if needed and opens `<stem>.h5.partial` there (truncating a stale one).
@@ -75,6 +85,12 @@ class FrameWriter {
   /// std::runtime_error naming the set and field on inconsistent input, or on HDF5 failure (the
   /// frame is then not recorded and the writer stays usable).
   void write_frame(long step, double time, const std::vector<ParticleFrame>& sets);
+
+  /// A restarted run: writes the first `frames` frames of `previous` (an earlier writer's
+  /// `<stem>.h5`, or its `.partial` when that run never closed; it may be this writer's own final
+  /// file) again, exactly as they were, before the frames that follow. Throws CheckpointMismatch
+  /// if `previous` is missing or has fewer frames.
+  void copy_frames_from(const std::filesystem::path& previous, std::size_t frames);
 
   /// Flushes and closes the HDF5 file, writes the XDMF index, then renames `<stem>.h5.partial` and
   /// `<stem>.xmf.partial` to their final names (the .xmf last: its presence marks a complete
