@@ -643,7 +643,9 @@ TEST_F(OutputTest, Hdf5FailureThrowsNamingTheFile) {
     FAIL() << "no exception";
   } catch (const std::runtime_error& e) {
     const std::string message = e.what();
-    EXPECT_NE(message.find("HDF5 error"), std::string::npos) << message;
+    // The system's reason, not HDF5's error stack (Hdf5Util.cpp: fail).
+    EXPECT_NE(message.find("Is a directory"), std::string::npos) << message;
+    EXPECT_EQ(message.find("H5F"), std::string::npos) << message;
     EXPECT_NE(message.find("output.h5.partial"), std::string::npos) << message;
   }
   EXPECT_FALSE(fs::exists(dir_ / "output.h5"));

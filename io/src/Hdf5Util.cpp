@@ -28,8 +28,25 @@ std::string error_stack() {
 
 }  // namespace
 
+namespace {
+
+/// The operating system's reason from an HDF5 error stack ("... error message = 'File too
+/// large' ..." from a failed write), or "" when the failure was HDF5's own.
+std::string system_reason(const std::string& stack) {
+  const std::string key = "error message = '";
+  const auto start = stack.find(key);
+  if (start == std::string::npos) return {};
+  const auto end = stack.find('\'', start + key.size());
+  return end == std::string::npos ? std::string() : stack.substr(start + key.size(), end - start - key.size());
+}
+
+}  // namespace
+
 [[noreturn]] void fail(const fs::path& file, const std::string& what) {
   const std::string stack = error_stack();
+  // A full disk or a file-size limit: the system's reason says it all, the stack would bury it.
+  if (const std::string reason = system_reason(stack); !reason.empty())
+    throw std::runtime_error("cannot write '" + file.string() + "' (" + what + "): " + reason);
   throw std::runtime_error("HDF5 error in '" + file.string() + "' while " + what +
                            (stack.empty() ? std::string() : " (" + stack + ")"));
 }

@@ -164,6 +164,7 @@ case "$scenario" in
     for f in output.h5 output.xmf probes.csv summary.json; do
       [ ! -e "full/$f" ] || fail "$f left looking complete"
     done
+    grep -q "File too large" full.log || fail "the message does not say why: $(cat full.log)"
     echo "64 kB file size limit: $(cat full.log)"
     ;;
   bad_checkpoint)
