@@ -1,4 +1,5 @@
 find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 # cases/*.toml compiled in (regenerated whenever a case file changes).
 file(GLOB spsph_case_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cases/*.toml)
@@ -13,5 +14,5 @@ add_custom_command(
 add_executable(spsph spsph/main.cpp spsph/InfoCommand.cpp spsph/CaseCommands.cpp spsph/RenderCommand.cpp
                      ${spsph_bundled_cases_cpp})
 target_include_directories(spsph PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/spsph)
-target_link_libraries(spsph PRIVATE spsph::solver CLI11::CLI11 spsph_warnings)
+target_link_libraries(spsph PRIVATE spsph::solver CLI11::CLI11 nlohmann_json::nlohmann_json spsph_warnings)
 install(TARGETS spsph RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,5 +1,6 @@
 # spsph::io — case files (TOML), output (HDF5 + XDMF, probes CSV, summary JSON).
 find_package(tomlplusplus 3 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 file(GLOB spsph_io_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(spsph_io STATIC ${spsph_io_sources})
 add_library(spsph::io ALIAS spsph_io)
@@ -11,7 +12,10 @@ target_include_directories(spsph_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOU
 # core's StressLayout.hpp (plain C++) names the stored stress components; only its include path,
 # not the Kokkos-linked core target.
 target_include_directories(spsph_io PRIVATE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/core/include>)
-target_link_libraries(spsph_io PUBLIC HDF5::HDF5 PRIVATE tomlplusplus::tomlplusplus $<BUILD_INTERFACE:spsph_warnings>)
+# nlohmann-json stays out of the public headers; header-only, it is needed at build time only.
+target_link_libraries(spsph_io PUBLIC HDF5::HDF5 PRIVATE tomlplusplus::tomlplusplus
+                                                         $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
+                                                         $<BUILD_INTERFACE:spsph_warnings>)
 if(Kokkos_ENABLE_CUDA)
   target_compile_options(spsph_io PRIVATE --host-only)
 endif()

@@ -2,6 +2,8 @@
 
 #include <spsph/core/BuildInfo.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include <string>
 
 namespace spsph::app {
@@ -18,17 +20,16 @@ int run_info(const InfoOptions& options, std::ostream& out) {
   const BuildInfo info = build_info();
   const int concurrency = default_concurrency();
   if (options.json) {
-    out << "{\n"
-        << "  \"spsph_version\": \"" << info.spsph_version << "\",\n"
-        << "  \"build_type\": \"" << info.build_type << "\",\n"
-        << "  \"compiler\": \"" << info.compiler << "\",\n"
-        << "  \"kokkos_version\": \"" << info.kokkos_version << "\",\n"
-        << "  \"kokkos_backends\": [\"" << join(info.kokkos_backends, "\", \"") << "\"],\n"
-        << "  \"backend\": \"" << info.default_backend << "\",\n"
-        << "  \"concurrency\": " << concurrency << ",\n"
-        << "  \"eigen_version\": \"" << info.eigen_version << "\",\n"
-        << "  \"hdf5_version\": \"" << info.hdf5_version << "\"\n"
-        << "}\n";
+    const nlohmann::ordered_json doc = {{"spsph_version", info.spsph_version},
+                                        {"build_type", info.build_type},
+                                        {"compiler", info.compiler},
+                                        {"kokkos_version", info.kokkos_version},
+                                        {"kokkos_backends", info.kokkos_backends},
+                                        {"backend", info.default_backend},
+                                        {"concurrency", concurrency},
+                                        {"eigen_version", info.eigen_version},
+                                        {"hdf5_version", info.hdf5_version}};
+    out << doc.dump(2) << "\n";
     return 0;
   }
   out << "spsph " << info.spsph_version << " (" << info.build_type << ", " << info.compiler << ")\n"

@@ -1,9 +1,11 @@
 #pragma once
-// summary.json: one object describing a finished run, written atomically (it appears complete or
-// not at all). Key order: "case", "backend", "threads", "n_nodes", "n_stress_points", "steps",
-// "final_time", "wall_seconds", "node_steps_per_s", then `extra_strings` in order, then "metrics",
-// then "series" (arrays of numbers) when there are any.
-// Doubles are written in their shortest round-trip form; non-finite doubles as null.
+// summary.json: one object describing a run, written atomically (it appears complete or not at
+// all) and read back (restart, tests). Key order: "case", "backend", "threads", "n_nodes",
+// "n_stress_points", "steps", "final_time", "wall_seconds", "node_steps_per_s", then
+// `extra_strings` in order, then "metrics", then "series" (arrays of numbers) when there are any.
+// nlohmann-json writes and reads it: doubles in their shortest round-trip form (a written double
+// reads back bit for bit), non-finite doubles as null (read back as NaN). The layout: one member
+// per line, two-space indents, each array on one line.
 
 #include <cstddef>
 #include <filesystem>
@@ -26,16 +28,18 @@ struct RunSummary {
   std::vector<std::pair<std::string, std::vector<double>>> series;
 };
 
-/// The JSON text (2-space indented, trailing newline). Throws std::runtime_error if an extra key
-/// repeats a fixed key or another extra key, or a metric name repeats (JSON objects need unique keys).
+/// The JSON text (trailing newline). Throws std::runtime_error if an extra key repeats a fixed key
+/// or another extra key, or a metric or series name repeats (JSON objects need unique keys).
 std::string summary_json(const RunSummary& summary);
 
 /// Writes summary_json(summary) to `file` via `<file>.partial` + rename.
 void write_summary_json(const std::filesystem::path& file, const RunSummary& summary);
 
-/// `text` as a JSON string literal, quotes included (assumes UTF-8; control characters escaped).
-std::string json_string(const std::string& text);
-/// `value` as a JSON number (shortest round-trip form), or null if not finite.
-std::string json_number(double value);
+/// The summary in `text` (as summary_json writes it). Throws std::runtime_error naming the problem
+/// (not JSON, a fixed key missing or of the wrong type, a member that is neither).
+RunSummary parse_summary_json(const std::string& text);
+
+/// parse_summary_json of the file's contents; errors name the file.
+RunSummary read_summary_json(const std::filesystem::path& file);
 
 }  // namespace spsph::io
