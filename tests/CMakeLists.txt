@@ -24,6 +24,10 @@ foreach(source ${spsph_test_sources})
   endif()
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS ${label})
 endforeach()
+# TestParticleRender reads the PNG files back with cairo's own reader.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(spsph_test_cairo REQUIRED IMPORTED_TARGET cairo)
+target_link_libraries(TestParticleRender PRIVATE PkgConfig::spsph_test_cairo)
 
 add_executable(spsph-determinism-probe determinism_probe.cpp)
 target_link_libraries(spsph-determinism-probe PRIVATE spsph::kernels spsph_warnings)

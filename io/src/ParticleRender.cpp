@@ -1,6 +1,8 @@
-#include "BitmapFont.hpp"
+#include "AxisTicks.hpp"
 
 #include <spsph/io/ParticleRender.hpp>
+
+#include <cairo.h>
 
 #include <algorithm>
 #include <cmath>
@@ -9,8 +11,6 @@
 #include <stdexcept>
 
 namespace spsph::io {
-
-using detail::glyph_height;
 
 namespace {
 
@@ -27,42 +27,9 @@ constexpr double viridis_table[16][3] = {
 
 std::uint8_t to_byte(double v) { return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0)); }
 
-// ---- drawing ------------------------------------------------------------------------------------
+constexpr double pi = 3.14159265358979323846;
 
-struct Rect {
-  int x0, y0, x1, y1;  // [x0, x1) x [y0, y1)
-};
-
-/// Pixels whose centres lie within `r` of (cx, cy) (continuous pixel coordinates: pixel (i, j)
-/// covers [i, i + 1) x [j, j + 1)), clipped to `clip`; at least the pixel under the centre.
-void fill_disc(PngImage& image, double cx, double cy, double r, Rgb colour, const Rect& clip) {
-  const double limit = static_cast<double>(PngImage::max_extent) + 1.0;
-  if (!(std::abs(cx) < limit + r && std::abs(cy) < limit + r)) return;  // far off (or NaN): nothing to draw
-  const int i0 = std::max(clip.x0, static_cast<int>(std::floor(cx - r)));
-  const int i1 = std::min(clip.x1 - 1, static_cast<int>(std::ceil(cx + r)));
-  const int j0 = std::max(clip.y0, static_cast<int>(std::floor(cy - r)));
-  const int j1 = std::min(clip.y1 - 1, static_cast<int>(std::ceil(cy + r)));
-  bool any = false;
-  for (int j = j0; j <= j1; ++j)
-    for (int i = i0; i <= i1; ++i) {
-      const double dx = i + 0.5 - cx, dy = j + 0.5 - cy;
-      if (dx * dx + dy * dy <= r * r) {
-        image.set_pixel(i, j, colour);
-        any = true;
-      }
-    }
-  if (!any) {
-    const int i = static_cast<int>(std::floor(cx)), j = static_cast<int>(std::floor(cy));
-    if (i >= clip.x0 && i < clip.x1 && j >= clip.y0 && j < clip.y1) image.set_pixel(i, j, colour);
-  }
-}
-
-void draw_outline(PngImage& image, const Rect& r, Rgb colour) {  // one pixel just outside `r`
-  image.fill_rect(r.x0 - 1, r.y0 - 1, r.x1 + 1, r.y0, colour);
-  image.fill_rect(r.x0 - 1, r.y1, r.x1 + 1, r.y1 + 1, colour);
-  image.fill_rect(r.x0 - 1, r.y0, r.x0, r.y1, colour);
-  image.fill_rect(r.x1, r.y0, r.x1 + 1, r.y1, colour);
-}
+// ---- numbers as text ----------------------------------------------------------------------------
 
 std::string format_value(double v) {
   char buffer[32];
@@ -79,8 +46,71 @@ std::string format_time(double t) {
   return buffer;
 }
 
-constexpr Rgb text_colour{20, 20, 20};
-constexpr Rgb frame_colour{190, 190, 190};
+constexpr Rgb background{255, 255, 255};
+constexpr Rgb text_colour{30, 30, 30};
+constexpr Rgb axis_colour{110, 110, 110};  // plot frame and its ticks
+
+// ---- cairo --------------------------------------------------------------------------------------
+
+/// A drawing context on a surface, destroyed with the object.
+class Context {
+ public:
+  explicit Context(cairo_surface_t* surface) : cr_(cairo_create(surface)) {}
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
+  ~Context() { cairo_destroy(cr_); }
+  cairo_t* get() const { return cr_; }
+
+ private:
+  cairo_t* cr_;
+};
+
+void set_colour(cairo_t* cr, Rgb c) { cairo_set_source_rgb(cr, c.r / 255.0, c.g / 255.0, c.b / 255.0); }
+
+void set_font(cairo_t* cr, double size) {
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, size);
+}
+
+struct FontMetrics {
+  double size = 0, ascent = 0, descent = 0;
+  double line() const { return ascent + descent; }
+};
+
+FontMetrics font_metrics(cairo_t* cr, double size) {
+  set_font(cr, size);
+  cairo_font_extents_t e;
+  cairo_font_extents(cr, &e);
+  return {size, e.ascent, e.descent};
+}
+
+double text_advance(cairo_t* cr, const std::string& text) {
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, text.c_str(), &e);
+  return e.x_advance;
+}
+
+/// `text` (in the current font) on the baseline `y`, with its left end, centre or right end
+/// (`align` 0, 0.5, 1) at `x`.
+void show_text(cairo_t* cr, const std::string& text, double x, double y, double align) {
+  cairo_move_to(cr, x - align * text_advance(cr, text), y);
+  cairo_show_text(cr, text.c_str());
+}
+
+/// The centre of the pixel holding `v`: one-pixel lines drawn there are crisp.
+double pixel_centre(double v) { return std::floor(v) + 0.5; }
+
+struct Rect {
+  int x0, y0, x1, y1;  // [x0, x1) x [y0, y1)
+};
+
+/// A one-pixel line just outside `r`.
+void outline(cairo_t* cr, const Rect& r, Rgb colour) {
+  set_colour(cr, colour);
+  cairo_set_line_width(cr, 1);
+  cairo_rectangle(cr, r.x0 - 0.5, r.y0 - 0.5, r.x1 - r.x0 + 1, r.y1 - r.y0 + 1);
+  cairo_stroke(cr);
+}
 
 // ---- render_particles' steps --------------------------------------------------------------------
 
@@ -138,74 +168,195 @@ ColourRange colour_range(const RenderInput& input, const RenderOptions& options)
   if (!(lo <= hi)) lo = hi = 0;  // no finite value
   if (options.range_min) lo = *options.range_min;
   if (options.range_max) hi = *options.range_max;
-  if (options.range_min && options.range_max && !(lo < hi))
+  if (lo > hi || (options.range_min && options.range_max && !(lo < hi)))
     throw std::invalid_argument("render: colour range minimum " + format_value(lo) + " is not below the maximum " +
                                 format_value(hi));
   if (!std::isfinite(lo) || !std::isfinite(hi)) throw std::invalid_argument("render: colour range is not finite");
   return {lo, hi};
 }
 
-/// Pixel sizes and positions of the image's parts (see the layout in ParticleRender.hpp).
-struct PixelLayout {
-  int width, scale, margin, gap, text_h, plot_w, bar_w, bar_h, above, below, plot_h, height;
-  double px_per_m;
+/// Where everything goes, in pixels (see the layout in ParticleRender.hpp).
+struct Frame {
+  int width = 0, height = 0;
+  FontMetrics label, title;
+  double margin = 0, gap = 0, tick = 0;  // outer margin, spacing around text, tick length
+  Rect plot{}, bar{};
+  double px_per_m = 1;
+  detail::AxisTicks x_ticks, y_ticks;
+  double title_baseline = 0, x_labels_baseline = 0, x_title_baseline = 0, field_baseline = 0, bar_labels_baseline = 0;
+  double y_labels_right = 0, y_title_baseline_x = 0;
 };
 
-PixelLayout plan_layout(const RenderOptions& options, const Viewport& vp) {
-  const int width = options.width;
-  const int s = std::max(1, width / 400);  // font scale
-  const int margin = std::max(8, width / 40);
-  const int gap = std::max(4, width / 100);
-  const int text_h = glyph_height * s;
-  const int plot_w = width - 2 * margin;
-  const double px_per_m = plot_w / (vp.xmax - vp.xmin);
-  const double plot_h_real = (vp.ymax - vp.ymin) * px_per_m;
-  const int bar_w = std::min(plot_w, std::max(180, width / 2));
-  const int bar_h = std::max(8, width / 60);
-  const bool has_title = options.time.has_value();
-  const int below = 2 * gap + text_h + s * 3 + bar_h + s * 3 + text_h + margin;
-  const int above = margin + (has_title ? text_h + gap : 0);
-  if (!(plot_h_real < PngImage::max_extent - above - below))
+Frame plan_frame(cairo_t* measure, const RenderOptions& options, const Viewport& vp) {
+  Frame f;
+  f.width = options.width;
+  const double size = std::max(10.0, f.width / 75.0);  // label font size [px]
+  f.label = font_metrics(measure, size);
+  f.title = font_metrics(measure, 1.15 * size);
+  f.margin = std::max(8.0, f.width / 60.0);
+  f.gap = 0.4 * size;
+  f.tick = std::max(3.0, 0.35 * size);
+  const double tick_spacing = 5 * size;  // aimed-at distance between axis ticks
+  const double view_w = vp.xmax - vp.xmin, view_h = vp.ymax - vp.ymin;
+  const auto tick_count = [&](double pixels) { return std::max(2, static_cast<int>(pixels / tick_spacing) + 1); };
+
+  // Across: "y [m]" (rotated), the y labels, their ticks, the plot, room for half an x label. The
+  // y ticks depend on the plot's height and the plot's width on their labels: the ticks come from a
+  // first guess at the label width (any ticks inside the viewport will do), the width from them.
+  const double right = f.margin + 1.5 * size;
+  const auto plot_width = [&](double left) { return std::max(20.0, std::floor(f.width - left - right)); };
+  f.y_ticks = detail::nice_ticks(vp.ymin, vp.ymax,
+                                 tick_count(view_h * plot_width(f.margin + f.label.line() + 4 * size) / view_w));
+  set_font(measure, size);
+  double widest = 0;
+  for (const double v : f.y_ticks.values)
+    widest = std::max(widest, text_advance(measure, detail::tick_label(v, f.y_ticks.step)));
+  const double left = std::ceil(f.margin + f.label.line() + 1.5 * f.gap + widest + f.tick);
+  const double plot_w = plot_width(left);
+  f.px_per_m = plot_w / view_w;
+  f.x_ticks = detail::nice_ticks(vp.xmin, vp.xmax, tick_count(plot_w));
+  f.y_title_baseline_x = f.margin + f.label.ascent;
+  f.y_labels_right = left - f.tick - 0.5 * f.gap;
+
+  // Down: title, plot, x labels, "x [m]", field name, colour bar, its labels.
+  double y = f.margin;
+  if (options.time) {
+    f.title_baseline = y + f.title.ascent;
+    y += f.title.line() + f.gap;
+  }
+  const double plot_h = view_h * f.px_per_m;
+  const double bar_h = std::max(10.0, std::round(0.9 * size));
+  const double field_h = options.field_label.empty() ? 0 : f.label.line() + 0.5 * f.gap;
+  const double below = 2 * (f.tick + f.gap + f.label.line()) + f.label.line() + 1.2 * size + field_h + bar_h + f.margin;
+  if (!(std::round(y) + plot_h + below < PngImage::max_extent))
     throw std::invalid_argument("render: the viewport is too tall for its width (the image would exceed " +
                                 std::to_string(PngImage::max_extent) +
                                 " pixels); give a --viewport or a smaller width");
-  const int plot_h = std::max(1, static_cast<int>(std::lround(plot_h_real)));
-  const int height = above + plot_h + below;
-  return {width, s, margin, gap, text_h, plot_w, bar_w, bar_h, above, below, plot_h, height, px_per_m};
+  const int plot_x0 = static_cast<int>(left), plot_y0 = static_cast<int>(std::round(y));
+  f.plot = {plot_x0, plot_y0, plot_x0 + static_cast<int>(plot_w),
+            plot_y0 + std::max(1, static_cast<int>(std::lround(plot_h)))};
+  f.x_labels_baseline = f.plot.y1 + f.tick + 0.5 * f.gap + f.label.ascent;
+  f.x_title_baseline = f.x_labels_baseline + f.label.descent + 0.5 * f.gap + f.label.ascent;
+  y = f.x_title_baseline + f.label.descent + 1.2 * size;
+  if (!options.field_label.empty()) {
+    f.field_baseline = y + f.label.ascent;
+    y += field_h;
+  }
+  const int bar_w = static_cast<int>(std::min(plot_w, std::max(180.0, f.width / 2.0)));
+  const int bar_x0 = static_cast<int>(std::round(0.5 * (f.plot.x0 + f.plot.x1 - bar_w)));
+  const int bar_y0 = static_cast<int>(std::ceil(y));
+  f.bar = {bar_x0, bar_y0, bar_x0 + bar_w, bar_y0 + static_cast<int>(bar_h)};
+  f.bar_labels_baseline = f.bar.y1 + f.tick + 0.5 * f.gap + f.label.ascent;
+  f.height = static_cast<int>(std::ceil(f.bar_labels_baseline + f.label.descent + f.margin));
+  return f;
 }
 
-/// The grey set, then the coloured set on top, as discs of `radius` pixels clipped to the plot.
-void draw_discs(PngImage& image, const RenderInput& input, const RenderLayout& mapping, const Rect& plot, double radius,
+/// The grey set, then the coloured set on top, as antialiased discs of `radius` pixels clipped to
+/// the plot.
+void draw_discs(cairo_t* cr, const RenderInput& input, const RenderLayout& mapping, const Rect& plot, double radius,
                 ColourRange range) {
-  for (std::size_t i = 0; i < input.grey_x.size(); ++i)
-    fill_disc(image, mapping.column(input.grey_x[i]), mapping.row(input.grey_y[i]), radius, render_grey, plot);
+  cairo_save(cr);
+  cairo_rectangle(cr, plot.x0, plot.y0, plot.x1 - plot.x0, plot.y1 - plot.y0);
+  cairo_clip(cr);
+  const auto add_disc = [&](double x, double y) {
+    const double cx = mapping.column(x), cy = mapping.row(y);
+    // Off the plot (or NaN): nothing to draw, and nothing sent beyond cairo's coordinate range.
+    if (!(cx > plot.x0 - radius && cx < plot.x1 + radius && cy > plot.y0 - radius && cy < plot.y1 + radius))
+      return false;
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, cx, cy, radius, 0, 2 * pi);
+    return true;
+  };
+  for (std::size_t i = 0; i < input.grey_x.size(); ++i) add_disc(input.grey_x[i], input.grey_y[i]);
+  set_colour(cr, render_grey);
+  cairo_fill(cr);  // one path: overlapping grey discs merge
   const double span = range.hi - range.lo;
   for (std::size_t i = 0; i < input.x.size(); ++i) {
+    if (!add_disc(input.x[i], input.y[i])) continue;
     const double v = input.value[i];
-    Rgb c = render_invalid;
-    if (std::isfinite(v)) c = viridis(span > 0 ? (v - range.lo) / span : 0.5);
-    fill_disc(image, mapping.column(input.x[i]), mapping.row(input.y[i]), radius, c, plot);
+    set_colour(cr, std::isfinite(v) ? viridis(span > 0 ? (v - range.lo) / span : 0.5) : render_invalid);
+    cairo_fill(cr);
   }
+  cairo_restore(cr);
 }
 
-/// Below the plot: the field name, the colour bar, its min / max labels. Returns the bar.
-Rect draw_colour_bar(PngImage& image, const PixelLayout& l, const Rect& plot, const std::string& field_label,
-                     ColourRange range) {
-  const int s = l.scale;
-  int y = plot.y1 + 2 * l.gap;
-  const int bar_x0 = (l.width - l.bar_w) / 2;
-  if (!field_label.empty())
-    draw_text(image, (l.width - text_width(field_label, s)) / 2, y, field_label, s, text_colour);
-  y += l.text_h + 3 * s;
-  const Rect bar{bar_x0, y, bar_x0 + l.bar_w, y + l.bar_h};
-  for (int u = 0; u < l.bar_w; ++u)
-    image.fill_rect(bar.x0 + u, bar.y0, bar.x0 + u + 1, bar.y1, viridis(l.bar_w > 1 ? u / double(l.bar_w - 1) : 0.5));
-  draw_outline(image, bar, text_colour);
-  y = bar.y1 + 3 * s;
-  const std::string min_label = format_value(range.lo), max_label = format_value(range.hi);
-  draw_text(image, bar.x0, y, min_label, s, text_colour);
-  draw_text(image, bar.x1 - text_width(max_label, s), y, max_label, s, text_colour);
-  return bar;
+/// The plot's frame, ticks pointing out, tick labels and the axis titles.
+void draw_axes(cairo_t* cr, const Frame& f, const RenderLayout& mapping) {
+  outline(cr, f.plot, axis_colour);
+  for (const double v : f.x_ticks.values) {
+    const double x = pixel_centre(mapping.column(v));
+    cairo_move_to(cr, x, f.plot.y1 + 1);
+    cairo_line_to(cr, x, f.plot.y1 + 1 + f.tick);
+  }
+  for (const double v : f.y_ticks.values) {
+    const double y = pixel_centre(mapping.row(v));
+    cairo_move_to(cr, f.plot.x0 - 1, y);
+    cairo_line_to(cr, f.plot.x0 - 1 - f.tick, y);
+  }
+  cairo_stroke(cr);
+
+  set_colour(cr, text_colour);
+  set_font(cr, f.label.size);
+  for (const double v : f.x_ticks.values)
+    show_text(cr, detail::tick_label(v, f.x_ticks.step), pixel_centre(mapping.column(v)), f.x_labels_baseline, 0.5);
+  const double digit_middle = 0.5 * (f.label.ascent - f.label.descent);  // baseline offset centring a label
+  for (const double v : f.y_ticks.values)
+    show_text(cr, detail::tick_label(v, f.y_ticks.step), f.y_labels_right, pixel_centre(mapping.row(v)) + digit_middle,
+              1.0);
+  show_text(cr, "x [m]", 0.5 * (f.plot.x0 + f.plot.x1), f.x_title_baseline, 0.5);
+  cairo_save(cr);
+  cairo_translate(cr, f.y_title_baseline_x, 0.5 * (f.plot.y0 + f.plot.y1));
+  cairo_rotate(cr, -0.5 * pi);
+  show_text(cr, "y [m]", 0, 0, 0.5);
+  cairo_restore(cr);
+}
+
+/// Below the plot: the field name, the colour bar (column u has the colour of u / (width - 1)),
+/// ticks and their labels. Returns the ticks.
+std::vector<RenderLayout::BarTick> draw_colour_bar(cairo_t* cr, const Frame& f, const std::string& field_label,
+                                                   ColourRange range) {
+  const Rect& bar = f.bar;
+  const int w = bar.x1 - bar.x0;
+  for (int u = 0; u < w; ++u) {
+    set_colour(cr, viridis(w > 1 ? u / double(w - 1) : 0.5));
+    cairo_rectangle(cr, bar.x0 + u, bar.y0, 1, bar.y1 - bar.y0);
+    cairo_fill(cr);
+  }
+  outline(cr, bar, text_colour);
+
+  std::vector<RenderLayout::BarTick> ticks;
+  const double span = range.hi - range.lo;
+  const auto column_centre = [&](double t) { return bar.x0 + std::round(t * (w - 1)) + 0.5; };
+  set_font(cr, f.label.size);
+  if (span > 0) {
+    // Fewer ticks while the labels would crowd (wider than 2/3 of the space between ticks).
+    for (int count = std::max(2, static_cast<int>(w / (5 * f.label.size)) + 1); count >= 2; --count) {
+      const auto nice = detail::nice_ticks(range.lo, range.hi, count);
+      ticks.clear();
+      double widest = 0;
+      for (const double v : nice.values) {
+        ticks.push_back({v, column_centre((v - range.lo) / span), detail::tick_label(v, nice.step)});
+        widest = std::max(widest, text_advance(cr, ticks.back().label));
+      }
+      if (1.5 * widest <= nice.step / span * (w - 1)) break;
+    }
+  } else {
+    ticks.push_back({range.lo, column_centre(0.5), format_value(range.lo)});  // every particle has the middle colour
+  }
+  cairo_set_line_width(cr, 1);
+  for (const auto& tick : ticks) {
+    cairo_move_to(cr, tick.x, bar.y1 + 1);
+    cairo_line_to(cr, tick.x, bar.y1 + 1 + f.tick);
+  }
+  cairo_stroke(cr);
+
+  for (const auto& tick : ticks) {
+    const double half = 0.5 * text_advance(cr, tick.label);  // kept inside the image
+    show_text(cr, tick.label, std::clamp(tick.x, f.margin + half, f.width - f.margin - half), f.bar_labels_baseline,
+              0.5);
+  }
+  if (!field_label.empty()) show_text(cr, field_label, 0.5 * (bar.x0 + bar.x1), f.field_baseline, 0.5);
+  return ticks;
 }
 
 }  // namespace
@@ -266,28 +417,43 @@ PngImage render_particles(const RenderInput& input, const RenderOptions& options
   const Viewport vp = choose_viewport(input, options, diameter);
   if (!(diameter > 0)) diameter = 0.01 * (vp.xmax - vp.xmin);  // a single point: a visible dot
   const ColourRange range = colour_range(input, options);
-  const PixelLayout l = plan_layout(options, vp);
-  const double px_per_m = l.px_per_m;
-  const int margin = l.margin, above = l.above;
-
-  PngImage image(l.width, l.height, Rgb{255, 255, 255});
-  const Rect plot{margin, above, margin + l.plot_w, above + l.plot_h};
-  const double radius = 0.5 * diameter * px_per_m;
-  RenderLayout mapping;
-  mapping.plot_x0 = plot.x0;
-  mapping.plot_y0 = plot.y0;
-  mapping.viewport = vp;
-  mapping.pixels_per_metre = px_per_m;
-  draw_discs(image, input, mapping, plot, radius, range);
-  draw_outline(image, plot, frame_colour);
-
-  if (options.time.has_value()) draw_text(image, margin, margin, format_time(*options.time), l.scale, text_colour);
-  const Rect bar = draw_colour_bar(image, l, plot, options.field_label, range);
-
-  if (layout != nullptr) {
-    *layout = RenderLayout{plot.x0, plot.y0, plot.x1,  plot.y1,  bar.x0,   bar.y0,  bar.x1,
-                           bar.y1,  vp,      px_per_m, diameter, range.lo, range.hi};
+  Frame f;
+  {
+    const PngImage scratch(1, 1);  // the layout measures text, which needs a context
+    const Context measure(scratch.surface());
+    f = plan_frame(measure.get(), options, vp);
   }
+
+  PngImage image(f.width, f.height, background);
+  const Context context(image.surface());
+  cairo_t* cr = context.get();
+  RenderLayout mapping;
+  mapping.plot_x0 = f.plot.x0;
+  mapping.plot_y0 = f.plot.y0;
+  mapping.plot_x1 = f.plot.x1;
+  mapping.plot_y1 = f.plot.y1;
+  mapping.bar_x0 = f.bar.x0;
+  mapping.bar_y0 = f.bar.y0;
+  mapping.bar_x1 = f.bar.x1;
+  mapping.bar_y1 = f.bar.y1;
+  mapping.viewport = vp;
+  mapping.pixels_per_metre = f.px_per_m;
+  mapping.diameter = diameter;
+  mapping.range_min = range.lo;
+  mapping.range_max = range.hi;
+  // At least a visible dot; at most what cairo's fixed-point coordinates hold.
+  const double radius = std::clamp(0.5 * diameter * f.px_per_m, 0.75, 4.0 * PngImage::max_extent);
+  draw_discs(cr, input, mapping, f.plot, radius, range);
+  draw_axes(cr, f, mapping);
+  if (options.time.has_value()) {
+    set_colour(cr, text_colour);
+    set_font(cr, f.title.size);
+    show_text(cr, format_time(*options.time), f.plot.x0, f.title_baseline, 0);
+  }
+  mapping.bar_ticks = draw_colour_bar(cr, f, options.field_label, range);
+  if (cairo_status(cr) != CAIRO_STATUS_SUCCESS)
+    throw std::runtime_error(std::string("render: cairo failed: ") + cairo_status_to_string(cairo_status(cr)));
+  if (layout != nullptr) *layout = mapping;
   return image;
 }
 

@@ -3,4 +3,5 @@ cmake_minimum_required(VERSION 3.16)
 project(spsph_consumer LANGUAGES CXX)
 find_package(spsph 0.1 REQUIRED)
 add_executable(consumer consumer.cpp)
-target_link_libraries(consumer PRIVATE spsph::kernels)
+# spsph::io too: its private dependencies (cairo) must reach this link line through the package.
+target_link_libraries(consumer PRIVATE spsph::kernels spsph::io)

@@ -1,5 +1,7 @@
 #include <spsph/core/BuildInfo.hpp>
 #include <spsph/core/Lattice.hpp>
+#include <spsph/io/ParticleRender.hpp>
+#include <spsph/io/SummaryWriter.hpp>
 #include <spsph/kernels/NeighbourList.hpp>
 
 #include <cstdio>
@@ -17,5 +19,15 @@ int main(int argc, char* argv[]) {
   const std::size_t expected = 8 * 64 + 5 * 32 + 3 * 4;
   std::printf("spsph %s consumer: %zu pairs (expected %zu)\n", spsph::build_info().spsph_version.c_str(),
               list.num_pairs(), expected);
-  return list.num_pairs() == expected ? 0 : 1;
+  // spsph::io: a picture (cairo) and a summary read back (nlohmann-json), both compiled into it.
+  spsph::io::RenderInput picture;
+  picture.x = {0.0, 1.0};
+  picture.y = {0.0, 0.0};
+  picture.value = {0.0, 1.0};
+  const bool png_ok = spsph::io::render_particles(picture, {}).png().compare(1, 3, "PNG") == 0;
+  spsph::io::RunSummary summary;
+  summary.final_time = 0.1;
+  const bool json_ok = spsph::io::parse_summary_json(spsph::io::summary_json(summary)).final_time == 0.1;
+  std::printf("spsph::io: PNG %s, summary.json %s\n", png_ok ? "ok" : "wrong", json_ok ? "ok" : "wrong");
+  return list.num_pairs() == expected && png_ok && json_ok ? 0 : 1;
 }

@@ -1,12 +1,15 @@
 #pragma once
-// Pictures of 2D particle frames: each particle a filled disc coloured by a scalar (viridis), on a
-// white background, an optional second point set (walls, dummy nodes) in grey underneath, and
-// below the plot a horizontal colour bar with the field name and the min/max of the colour range,
-// drawn with a small built-in bitmap font; the frame time above the plot.
+// Pictures of 2D particle frames, drawn with cairo: each particle an antialiased disc coloured by
+// a scalar (viridis) on a white background, an optional second point set (walls, dummy nodes) in
+// grey underneath, axes in metres, and below the plot a horizontal colour bar with the field name
+// and tick labels; the frame time above the plot. Text is set in the system's sans-serif font
+// (fontconfig; DejaVu Sans on Debian).
 //
 // Layout, top to bottom: margin, title ("t = 2.50 s"), plot (the viewport, x to the right, y up,
-// equal scales, thin grey frame), field name, colour bar, min/max labels, margin. Particles are
-// clipped to the plot. Non-finite values are drawn magenta and ignored by the automatic range.
+// equal scales, grey frame with ticks and labels; "y [m]" to its left), "x [m]", field name, colour
+// bar (column u of the bar has the colour of t = u / (width - 1)), its tick labels, margin.
+// Particles are clipped to the plot. Non-finite values are drawn magenta and ignored by the
+// automatic range.
 
 #include <spsph/io/PngImage.hpp>
 
@@ -42,6 +45,12 @@ struct RenderLayout {
   double pixels_per_metre = 1;
   double diameter = 0;                  // [m]
   double range_min = 0, range_max = 0;  // colour range used
+  /// The colour bar's ticks: `x` is the centre of the bar column whose colour the value has.
+  struct BarTick {
+    double value = 0, x = 0;
+    std::string label;
+  };
+  std::vector<BarTick> bar_ticks;
   /// The continuous pixel coordinates of the point (x, y): pixel (i, j) covers [i, i + 1) x [j, j + 1).
   double column(double x) const { return plot_x0 + (x - viewport.xmin) * pixels_per_metre; }
   double row(double y) const { return plot_y0 + (viewport.ymax - y) * pixels_per_metre; }
@@ -63,15 +72,8 @@ double median_nearest_distance(const std::vector<double>& x, const std::vector<d
 Viewport automatic_viewport(const RenderInput& input, double diameter);
 
 /// Throws std::invalid_argument for inconsistent input (array sizes, no particles, width outside
-/// 200..PngImage::max_extent, diameter <= 0, range_min >= range_max, an empty viewport).
-/// `layout`, when given, receives the layout and the defaults chosen.
+/// 200..PngImage::max_extent, diameter <= 0, range_min > range_max (or equal when both are given),
+/// an empty viewport). `layout`, when given, receives the layout and the defaults chosen.
 PngImage render_particles(const RenderInput& input, const RenderOptions& options, RenderLayout* layout = nullptr);
-
-/// Draws `text` with the built-in 5x7 font (cell 6 x 9 pixels times `scale`; digits, a-z (upper
-/// case drawn as lower case), space and . - + = _ : ( ) / | % < > ,; anything else as a box) with
-/// its top left corner at (x, y). Returns the width drawn in pixels.
-int draw_text(PngImage& image, int x, int y, const std::string& text, int scale, Rgb colour);
-/// The width `draw_text` would draw.
-int text_width(const std::string& text, int scale);
 
 }  // namespace spsph::io

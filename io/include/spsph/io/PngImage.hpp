@@ -1,20 +1,15 @@
 #pragma once
-// A minimal RGB8 image and a PNG writer with no dependencies (no zlib): the zlib stream is written
-// by hand, CRC-32 (PNG chunks) and Adler-32 (zlib trailer) included.
-//
-// PNG written: signature, IHDR (8-bit RGB, colour type 2, no interlace), one IDAT, IEND. Every row
-// uses filter type 0 (None). The zlib stream holds either
-//   - PngDeflate::Stored: "stored" (uncompressed) deflate blocks of at most 65535 bytes, or
-//   - PngDeflate::Rle (default): one block with the fixed Huffman codes of RFC 1951, whose only
-//     back-references repeat the previous pixel (distance 3) or the row above (distance one row);
-//     a particle picture (white background, uniform discs) shrinks some 50-100x, where stored
-//     blocks would keep it at 3 bytes a pixel.
+// An RGB picture in memory and its PNG file. The pixels live in a cairo image surface (cairo's
+// RGB24 format), which is what ParticleRender draws on; cairo's own PNG encoder writes the file.
+// <cairo.h> is not included here: users of this header need no cairo headers.
 
-#include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
-#include <vector>
+
+// cairo's own declaration of its surface type (repeating a typedef is allowed in C++).
+typedef struct _cairo_surface cairo_surface_t;
 
 namespace spsph::io {
 
@@ -24,50 +19,38 @@ struct Rgb {
   friend bool operator!=(const Rgb& a, const Rgb& b) { return !(a == b); }
 };
 
-/// Row-major RGB8 pixels, (0, 0) at the top left.
+/// RGB pixels, (0, 0) at the top left; pixel (i, j) covers [i, i + 1) x [j, j + 1) in cairo's
+/// device coordinates. Move-only (it owns the surface).
 class PngImage {
  public:
-  PngImage() = default;
-  /// Throws std::invalid_argument unless 1 <= width, height <= max_extent.
-  PngImage(int width, int height, Rgb fill = {255, 255, 255});
+  /// A `width` x `height` image filled with `background`. Throws std::invalid_argument unless
+  /// 1 <= width, height <= max_extent, std::runtime_error if cairo cannot allocate it.
+  PngImage(int width, int height, Rgb background = {255, 255, 255});
 
   static constexpr int max_extent = 16384;
 
   int width() const { return width_; }
   int height() const { return height_; }
   bool contains(int x, int y) const { return x >= 0 && y >= 0 && x < width_ && y < height_; }
-  /// Throws std::out_of_range outside the image.
+  /// Throws std::out_of_range outside the image. Flushes pending cairo drawing first.
   Rgb pixel(int x, int y) const;
-  /// Silently ignores pixels outside the image (drawing clips).
-  void set_pixel(int x, int y, Rgb c) {
-    if (!contains(x, y)) return;
-    const std::size_t i = 3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + x);
-    pixels_[i] = c.r;
-    pixels_[i + 1] = c.g;
-    pixels_[i + 2] = c.b;
-  }
-  /// Fills the rectangle [x0, x1) x [y0, y1), clipped to the image.
-  void fill_rect(int x0, int y0, int x1, int y1, Rgb c);
-  /// width * height * 3 bytes, row by row.
-  const std::vector<std::uint8_t>& pixels() const { return pixels_; }
+
+  /// The surface to draw on (cairo_create); owned by the image.
+  cairo_surface_t* surface() const { return surface_.get(); }
+
+  /// The complete PNG file (8-bit RGB), encoded by cairo. Throws std::runtime_error on failure.
+  std::string png() const;
 
  private:
+  struct SurfaceDeleter {
+    void operator()(cairo_surface_t* surface) const;
+  };
   int width_ = 0, height_ = 0;
-  std::vector<std::uint8_t> pixels_;
+  std::unique_ptr<cairo_surface_t, SurfaceDeleter> surface_;
 };
 
-enum class PngDeflate { Rle, Stored };
-
-/// CRC-32 (ISO 3309, as PNG uses it); pass the previous result to continue a running CRC.
-std::uint32_t crc32(const void* data, std::size_t size, std::uint32_t crc = 0);
-/// Adler-32 (RFC 1950); start with 1, pass the previous result to continue.
-std::uint32_t adler32(const void* data, std::size_t size, std::uint32_t adler = 1);
-
-/// The complete PNG file. Throws std::invalid_argument for an empty image.
-std::string encode_png(const PngImage& image, PngDeflate deflate = PngDeflate::Rle);
-
-/// Writes `path` atomically (via `<path>.partial`, see AtomicFile.hpp). Throws std::runtime_error
-/// naming the path on failure; no file is left behind then (an older `path` is kept).
-void write_png(const std::filesystem::path& path, const PngImage& image, PngDeflate deflate = PngDeflate::Rle);
+/// Writes `image.png()` to `path` atomically (via `<path>.partial`, see AtomicFile.hpp). Throws
+/// std::runtime_error naming the path on failure; no file is left behind then (an older `path` is kept).
+void write_png(const std::filesystem::path& path, const PngImage& image);
 
 }  // namespace spsph::io
