@@ -39,7 +39,8 @@ sudo_if_needed() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }
 # --- 1. Debian packages -----------------------------------------------------------------------------
 packages=(g++ cmake make pkg-config libeigen3-dev libhdf5-dev hdf5-tools libgtest-dev libgmock-dev
   googletest libbenchmark-dev libtomlplusplus-dev libcli11-dev libspdlog-dev libfmt-dev clang-format
-  dpkg-dev xz-utils python3-matplotlib python3-h5py python3-numpy)
+  libcairo2-dev fonts-dejavu-core nlohmann-json3-dev dpkg-dev xz-utils python3-matplotlib python3-h5py
+  python3-numpy)
 # pvpython is in python3-paraview (only recommended by paraview, and recommends are not installed).
 if [ "$want_paraview" -eq 1 ]; then packages+=(paraview python3-paraview xvfb xauth); fi
 missing=()
@@ -85,9 +86,17 @@ fetch_kokkos_source() {
       apt_updated=0
     fi
     apt_update_once
-    log "downloading Debian source package trilinos (13.2.0)"
-    (cd "$deps/src/apt" && apt-get source --download-only -qq trilinos=13.2.0* >&2 ||
-      apt-get source --download-only -qq trilinos >&2)
+    # apt-get source takes an exact version (no wildcard): look up the 13.2.0 revision on offer.
+    local version
+    version=$(apt-cache showsrc trilinos 2>/dev/null | awk '$1 == "Version:" && $2 ~ /^13\.2\.0/ && !found {print $2; found = 1}')
+    [ -n "$version" ] ||
+      { echo "bootstrap.sh: the apt sources offer no trilinos 13.2.0 source package (apt-cache showsrc trilinos)" >&2; exit 1; }
+    log "downloading Debian source package trilinos $version"
+    # As root, apt cannot drop to its sandbox user in a directory that user cannot write (it warns
+    # and downloads unsandboxed anyway): ask for the unsandboxed download directly.
+    local sandbox=()
+    [ "$(id -u)" -eq 0 ] && sandbox=(-o APT::Sandbox::User=root)
+    (cd "$deps/src/apt" && apt-get source --download-only -qq "${sandbox[@]}" "trilinos=$version" >&2)
     tarball=$(ls "$deps"/src/apt/trilinos_13.2.0*.orig.tar.* 2>/dev/null | head -n 1 || true)
     [ -n "$tarball" ] || { echo "bootstrap.sh: trilinos 13.2.0 source tarball not found after apt-get source" >&2; exit 1; }
   fi
@@ -119,11 +128,12 @@ build_kokkos() {
 
 stamp_ok() { [ -f "$1/.spsph-stamp" ] && [ "$(cat "$1/.spsph-stamp")" = "$2" ]; }
 
-# Stamps carry a hash of this script and the patches so that a changed recipe rebuilds.
+# Stamps carry a hash of the Kokkos recipe (this script from section 2 on) and the patches, so a
+# changed recipe rebuilds and a changed package list does not.
 shopt -s nullglob
 patch_files=("$here"/patches/kokkos-3.4.1-*.patch)
 shopt -u nullglob
-recipe_hash=$(cat "$0" "${patch_files[@]}" | sha256sum | cut -c1-16)
+recipe_hash=$({ sed -n '/^# --- 2\. Kokkos source/,$p' "$0"; cat "${patch_files[@]}"; } | sha256sum | cut -c1-16)
 
 # --- 3. Kokkos Serial+OpenMP --------------------------------------------------------------------------
 if [ -n "${Kokkos_ROOT:-}" ]; then
