@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The golden regression runs of golden_runs.txt: each run's digest (case_digest.sh) must equal
 # tests/data/golden/<id>.digest byte for byte, i.e. the results must be bitwise those recorded.
-# The digests were recorded from the code before the phase redesign (issue 11); OMP_NUM_THREADS is
-# pinned so the run-time reductions (kinetic energy in flow.csv) sum in the recorded order.
+# The digests were recorded from the code before the phase redesign (issue 11) and re-recorded for
+# issue 12, where only two things changed: summary.json gained "status", and the kinetic energy in
+# flow.csv became a deterministic block sum (kernels/DeterministicSum.hpp; it moved by at most 2e-14
+# relative, every other value of every run bitwise as before). OMP_NUM_THREADS stays pinned.
 #
 #   check_golden.sh SPSPH WORK_DIR [ID]            check all runs (or one)
 #   check_golden.sh --record SPSPH WORK_DIR [ID]   (re)write the digests: only for an intended change
