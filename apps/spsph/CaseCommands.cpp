@@ -70,6 +70,9 @@ std::pair<io::CaseConfig, CaseText> restart_case(const RunCommandOptions& option
   const io::CheckpointReader checkpoint(options.restart);
   const auto& info = checkpoint.info();
   const CaseText stored{info.case_source, info.case_text, info.case_overrides};
+  if (options.case_path.empty() && !options.overrides.empty())
+    throw io::CheckpointMismatch("--set cannot change the case of a run being continued (--end-time and "
+                                 "--max-steps can run it longer)");
   if (!options.case_path.empty()) {
     const CaseText given = case_text_of(options);
     if (given.text != stored.text || given.overrides != stored.overrides)

@@ -179,9 +179,11 @@ case "$scenario" in
     expect_rc 2 "$spsph" run slope_elastic_sp --restart one/checkpoint.h5 --max-steps 8 --out other --quiet
     grep -q "not of this case" cmd.err || fail "other case: $(cat cmd.err)"
     [ ! -e other ] || fail "a refused restart created its output directory"
+    expect_rc 2 "$spsph" run --restart one/checkpoint.h5 --max-steps 8 --set method.damping=5 --quiet
+    grep -q -- "--set cannot change" cmd.err || fail "--set on a restart: $(cat cmd.err)"
     expect_rc 2 "$spsph" run --restart one/checkpoint.h5 --max-steps 4 --quiet
     grep -q "give a later --end-time" cmd.err || fail "nothing to do: $(cat cmd.err)"
-    echo "refused: missing, not HDF5, not a checkpoint, another case, nothing left to run"
+    echo "refused: missing, not HDF5, not a checkpoint, another case, --set on a restart, nothing left to run"
     ;;
   thread_counts)
     with_probes collapse_cohesive_coarse_sp
