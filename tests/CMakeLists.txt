@@ -90,6 +90,8 @@ set_tests_properties(app.render_png PROPERTIES LABELS app)
 add_test(NAME app.render_missing_file_fails COMMAND spsph render ${CMAKE_CURRENT_BINARY_DIR}/no_such.h5)
 set_tests_properties(app.render_missing_file_fails PROPERTIES PASS_REGULAR_EXPRESSION "no such file" LABELS app)
 
+add_subdirectory(fuzz)
+
 # Golden regression runs (tests/golden/golden_runs.txt): every bundled case and some variants for a
 # fixed number of steps must reproduce the recorded digests bitwise (probes, flow metrics, summary,
 # every dataset of the last frame). Needs h5dump/h5ls (hdf5-tools, installed by ci/bootstrap.sh).
