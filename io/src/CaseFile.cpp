@@ -11,6 +11,7 @@
 
 #include "CaseOverrides.hpp"
 #include "CaseSections.hpp"
+#include "TomlNesting.hpp"
 #include "TomlReader.hpp"
 
 #include <toml++/toml.h>
@@ -104,6 +105,10 @@ std::string default_case_name(const std::string& source_name) {
 
 CaseConfig parse(const std::string& toml_text, const std::string& source_name,
                  const std::vector<std::string>& overrides) {
+  if (const int line = line_nested_deeper_than(toml_text, kMaxTomlNesting))
+    throw CaseError(source_name, "", line,
+                    "keys, tables or arrays nested more than " + std::to_string(kMaxTomlNesting) +
+                        " levels deep (the case format needs at most 4)");
   toml::table root;
   try {
     root = toml::parse(std::string_view(toml_text), std::string_view(source_name));

@@ -2,6 +2,8 @@
 
 #include "CaseOverrides.hpp"
 
+#include "TomlNesting.hpp"
+
 #include <algorithm>
 #include <cstddef>
 #include <string_view>
@@ -45,6 +47,10 @@ std::vector<PathSegment> parse_path(const std::string& path, const std::string& 
       i = close + 1;
     }
     out.push_back(std::move(seg));
+    if (out.size() > kMaxTomlNesting)
+      throw CaseError(source, "", 0,
+                      "--set " + text.substr(0, 60) + "...: key path nested more than " +
+                          std::to_string(kMaxTomlNesting) + " levels deep");
     if (i == path.size()) break;
     if (path[i] != '.') bad();
     ++i;
@@ -55,8 +61,12 @@ std::vector<PathSegment> parse_path(const std::string& path, const std::string& 
 /// The TOML value of an override: parsed as TOML, or, failing that, a bare word taken as a string.
 toml::table parse_override_value(const std::string& value, const std::string& key, const std::string& source,
                                  const std::string& text) {
+  const std::string doc = "v = " + value + "\n";
+  if (line_nested_deeper_than(doc, kMaxTomlNesting))
+    throw CaseError(source, key, 0,
+                    "--set " + text.substr(0, 60) + (text.size() > 60 ? "..." : "") + ": value nested more than " +
+                        std::to_string(kMaxTomlNesting) + " levels deep");
   try {
-    const std::string doc = "v = " + value + "\n";
     toml::table t = toml::parse(std::string_view(doc), std::string_view("--set"));
     if (t.size() == 1 && t.get("v")) return t;
   } catch (const toml::parse_error& e) {
