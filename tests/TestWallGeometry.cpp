@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <vector>
@@ -75,6 +77,54 @@ TEST(WallGeometry, NodeCentredLatticeLayersSitAtOneTwoThreeDx) {
   ASSERT_EQ(rows.size(), 3u);
   EXPECT_EQ(rows.count(-1) + rows.count(-2) + rows.count(-3), 3u);
   EXPECT_EQ(rows.count(0), 0u);  // nodes on the wall are material, not dummies
+}
+
+/// The dummy lattice by the definition, scanning every lattice point of the walls' bounding box.
+std::vector<std::array<Real, 3>> dummies_by_full_scan(const std::vector<WallSegment>& walls, Real dx, int layers,
+                                                      const std::array<Real, 2>& origin) {
+  Real lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+  for (const auto& s : walls) {
+    lo[0] = std::min({lo[0], s.ax, s.bx}), hi[0] = std::max({hi[0], s.ax, s.bx});
+    lo[1] = std::min({lo[1], s.ay, s.by}), hi[1] = std::max({hi[1], s.ay, s.by});
+  }
+  const Real reach = layers * dx, tol = 1e-9 * dx;
+  std::vector<std::array<Real, 3>> out;
+  for (long j = static_cast<long>(std::floor((lo[1] - reach - origin[1]) / dx)) - 1;
+       j <= static_cast<long>(std::ceil((hi[1] + reach - origin[1]) / dx)) + 1; ++j)
+    for (long i = static_cast<long>(std::floor((lo[0] - reach - origin[0]) / dx)) - 1;
+         i <= static_cast<long>(std::ceil((hi[0] + reach - origin[0]) / dx)) + 1; ++i) {
+      const Real x = origin[0] + static_cast<Real>(i) * dx, y = origin[1] + static_cast<Real>(j) * dx;
+      const Real sd = spsph::signed_distance_to_walls(walls, x, y);
+      if (sd < -tol && -sd <= reach + tol) out.push_back({x, y, -sd});
+    }
+  return out;
+}
+
+// make_dummy_nodes scans only the lattice columns near each segment, row by row (a long slanted
+// wall's bounding box would take hours): the same dummies, in the same order, as the full scan.
+TEST(WallGeometry, DummyLatticeEqualsTheFullScanOfTheBoundingBox) {
+  const std::vector<std::vector<std::array<Real, 2>>> polylines = {
+      {{0.0, 2.5}, {0.0, 0.0}, {12.0, 0.0}},                   // wall and floor
+      {{0.0, 3.0}, {1.0, 1.2}, {4.3, 0.7}, {7.0, -1.1}},       // a slanted, bent slope profile
+      {{5.0, 0.0}, {5.0, 4.0}, {-1.0, 4.0}},                   // a concave box corner, material inside
+      {{0.0, 0.0}, {0.37, 2.9}},                               // steep, off the lattice
+      {{-2.0, 1.0}, {3.0, 1.0000001}, {3.0, 1.2}, {2.9, 1.2}}  // nearly flat, then short pieces
+  };
+  for (const auto& polyline : polylines)
+    for (const int layers : {1, 3})
+      for (const Real dx : {0.08, 0.1333}) {
+        const std::array<Real, 2> origin{0.5 * dx, 0.25 * dx};
+        const auto walls = spsph::wall_segments({polyline});
+        const auto expected = dummies_by_full_scan(walls, dx, layers, origin);
+        const auto d = spsph::make_dummy_nodes(walls, dx, layers, origin, 1000.0);
+        ASSERT_EQ(d.size(), expected.size()) << "layers " << layers << ", dx " << dx;
+        ASSERT_GT(d.size(), 0u);
+        for (std::size_t k = 0; k < d.size(); ++k) {
+          ASSERT_EQ(d.position(k, 0), expected[k][0]) << k;
+          ASSERT_EQ(d.position(k, 1), expected[k][1]) << k;
+          ASSERT_EQ(d.wall_distance(k), expected[k][2]) << k;
+        }
+      }
 }
 
 TEST(WallGeometry, DegeneratePolylinesAreRejected) {

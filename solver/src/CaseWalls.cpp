@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <ostream>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -56,13 +57,11 @@ DummyNodeSet<2, Kokkos::HostSpace> merge_corner_dummies(const DummyNodeSet<2, Ko
                                                         const std::vector<WallSegment>& segments,
                                                         const std::array<Real, 2>& origin, Real dx) {
   std::vector<std::size_t> keep;
-  std::vector<std::pair<long long, long long>> seen;
+  std::set<std::pair<long long, long long>> seen;  // lattice points taken (a set: walls of 1e6 dummies)
   for (std::size_t k = 0; k < all.size(); ++k) {
     const auto key = std::make_pair(std::llround((all.position(k, 0) - origin[0]) / dx),
                                     std::llround((all.position(k, 1) - origin[1]) / dx));
-    if (std::find(seen.begin(), seen.end(), key) != seen.end()) continue;
-    seen.push_back(key);
-    keep.push_back(k);
+    if (seen.insert(key).second) keep.push_back(k);
   }
   DummyNodeSet<2, Kokkos::HostSpace> unique(keep.size());
   for (std::size_t q = 0; q < keep.size(); ++q) {

@@ -21,6 +21,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace spsph {
@@ -136,12 +137,36 @@ inline DummyNodeSet<2, Kokkos::HostSpace> make_dummy_nodes(const std::vector<Wal
       last[d] = static_cast<long>(std::ceil((hi[d] + reach - origin[d]) / dx)) + 1;
     }
     const Real tol = Real(1e-9) * dx;
-    for (long j = first[1]; j <= last[1]; ++j)
-      for (long i = first[0]; i <= last[0]; ++i) {
-        const Real x = origin[0] + static_cast<Real>(i) * dx, y = origin[1] + static_cast<Real>(j) * dx;
-        const Real sd = signed_distance_to_walls(segments, x, y);
-        if (sd < -tol && -sd <= reach + tol) points.push_back({x, y, -sd});
+    // Row by row, only the columns near some segment (a long or slanted wall would otherwise scan
+    // its whole bounding box): the same points, in the same order, as the full scan.
+    std::vector<std::pair<long, long>> columns;
+    for (long j = first[1]; j <= last[1]; ++j) {
+      const Real y = origin[1] + static_cast<Real>(j) * dx;
+      columns.clear();
+      for (const auto& s : segments) {
+        const Real band = reach + dx;  // a point within reach of s is within `band` of it in y
+        if (y < math::min(s.ay, s.by) - band || y > math::max(s.ay, s.by) + band) continue;
+        Real x_lo = math::min(s.ax, s.bx), x_hi = math::max(s.ax, s.bx);
+        if (s.ay != s.by) {  // the x range of the part of s within `band` of this row
+          const Real t0 = math::clamp((y - band - s.ay) / (s.by - s.ay), Real(0), Real(1));
+          const Real t1 = math::clamp((y + band - s.ay) / (s.by - s.ay), Real(0), Real(1));
+          const Real x0 = s.ax + t0 * (s.bx - s.ax), x1 = s.ax + t1 * (s.bx - s.ax);
+          x_lo = math::min(x0, x1), x_hi = math::max(x0, x1);
+        }
+        const long i_lo = static_cast<long>(std::floor((x_lo - reach - origin[0]) / dx)) - 1;
+        const long i_hi = static_cast<long>(std::ceil((x_hi + reach - origin[0]) / dx)) + 1;
+        columns.emplace_back(std::max(i_lo, first[0]), std::min(i_hi, last[0]));
       }
+      std::sort(columns.begin(), columns.end());
+      long next = first[0];  // columns below it are done
+      for (const auto& [col_lo, col_hi] : columns)
+        for (long i = std::max(col_lo, next); i <= col_hi; ++i) {
+          const Real x = origin[0] + static_cast<Real>(i) * dx;
+          const Real sd = signed_distance_to_walls(segments, x, y);
+          if (sd < -tol && -sd <= reach + tol) points.push_back({x, y, -sd});
+          next = i + 1;
+        }
+    }
   }
   DummyNodeSet<2, Kokkos::HostSpace> dummies(points.size());
   for (std::size_t k = 0; k < points.size(); ++k) {

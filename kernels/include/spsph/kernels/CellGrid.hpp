@@ -14,6 +14,7 @@
 #include <spsph/core/Types.hpp>
 #include <spsph/kernels/BoundingBox.hpp>
 
+#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <stdexcept>
@@ -156,6 +157,10 @@ CellGrid<Dim, MemorySpace> build_cell_grid(const ExecSpace& exec, const VectorFi
   CellGrid<Dim, MemorySpace> grid;
   grid.positions = x;
   const BoundingBox<Dim> box = compute_bounding_box(exec, x);
+  // NaN or inf positions (a diverged state) give no grid: the cell size search below would never end.
+  for (int d = 0; d < Dim; ++d)
+    if (!std::isfinite(box.lower[d]) || !std::isfinite(box.upper[d]))
+      throw std::domain_error("build_cell_grid: particle positions are not finite (the state has diverged)");
   // A hair above the radius: a point pair closer than the radius can then never be two cells apart
   // through rounding of (x - origin) / cell_size.
   Real cell = search_radius * (1 + 1e-8);
