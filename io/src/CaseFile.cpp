@@ -46,6 +46,10 @@ namespace detail {
 
 namespace {
 
+/// The lattice spacings a case may use [m]: below a micrometre soil is no continuum, and past
+/// 10 km one particle is a mountain.
+constexpr double kMinDx = 1e-6, kMaxDx = 1e4;
+
 /// dim is 1, 2 or 3; also run while reading, before the vectors whose length it sets are read.
 void check_dim(long dim, const Checker& check) {
   if (dim < 1 || dim > 3) check.fail("dim", "must be 1, 2 or 3, got " + std::to_string(dim));
@@ -57,6 +61,9 @@ void check_top_level(const CaseConfig& c, const Checker& check) {
     check.fail("name", "must not contain a path separator, got " + in_quotes(c.name));
   check_dim(c.dim, check);
   check.positive("dx", c.dx);
+  if (!(c.dx >= kMinDx && c.dx <= kMaxDx))
+    check.fail("dx", "must be in [" + fmt(kMinDx) + ", " + fmt(kMaxDx) + "] m (soil from the laboratory to the " +
+                         "mountain side), got " + fmt(c.dx));
 }
 
 CaseConfig convert(Reader& r, const toml::table& root, const std::string& default_name) {
@@ -96,6 +103,7 @@ void validate(const CaseConfig& c, const Locator& where) {
   check_initial_velocities(c, check);
   check_boundaries(c, check);
   check_probes(c, check);
+  check_case_size(c, check);
 }
 
 std::string default_case_name(const std::string& source_name) {

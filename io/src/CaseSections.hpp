@@ -52,4 +52,7 @@ void check_gravity(const GravityConfig& g, int dim, const Checker& check);
 std::vector<ProbeConfig> read_probes(Section& top, int dim);
 void check_probes(const CaseConfig& c, const Checker& check);
 
+// CaseSize.cpp: coordinates the lattice resolves, particle counts, memory (after every section).
+void check_case_size(const CaseConfig& c, const Checker& check);
+
 }  // namespace spsph::io::detail

@@ -15,6 +15,11 @@ namespace spsph::io::detail {
 
 namespace {
 
+/// Prescribed speeds beyond 10 km/s are mistyped numbers: the fastest landslides and debris flows
+/// run at about 100 m/s, and soil under a hypervelocity impact is not what spsph models.
+constexpr double kMaxSpeed = 1e4;
+constexpr const char* kMaxSpeedWhy = " m/s (landslides reach about 100 m/s)";
+
 // ------------------------------------------------------------------------------------------------
 // Selectors
 
@@ -111,6 +116,7 @@ void check_boundary_components(const BoundaryGroupConfig& b, const std::string& 
     if (axis < 0 || axis >= dim) check.fail(k, "no such velocity component when dim = " + std::to_string(dim));
     if (!fixed.insert(axis).second) check.fail(k, "component given twice");
     check.finite(k, v);
+    check.magnitude_at_most(k, v, kMaxSpeed, kMaxSpeedWhy);
   }
   std::set<int> traction;
   for (const int axis : b.zero_traction) {
@@ -175,7 +181,10 @@ void check_initial_velocities(const CaseConfig& c, const Checker& check) {
   for (std::size_t i = 0; i < c.initial_velocity.size(); ++i) {
     const std::string p = index_key("initial_velocity", i);
     check_selector(c.initial_velocity[i].select, p, c.dim, check);
-    for (int d = 0; d < c.dim; ++d) check.finite(p + ".velocity", c.initial_velocity[i].velocity[d]);
+    for (int d = 0; d < c.dim; ++d) {
+      check.finite(p + ".velocity", c.initial_velocity[i].velocity[d]);
+      check.magnitude_at_most(p + ".velocity", c.initial_velocity[i].velocity[d], kMaxSpeed, kMaxSpeedWhy);
+    }
   }
 }
 

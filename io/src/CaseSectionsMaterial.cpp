@@ -53,7 +53,9 @@ MaterialConfig read_material(Section& top, int dim) {
 
 void check_material(const MaterialConfig& m, const Checker& check) {
   check.positive("material.density", m.density);
+  check.magnitude_at_most("material.density", m.density, 1e5, " kg/m^3 (the densest metals are 2.3e4)");
   check.positive("material.young_modulus", m.young_modulus);
+  check.magnitude_at_most("material.young_modulus", m.young_modulus, 1e13, " Pa (diamond: 1.2e12)");
   if (!(m.poisson_ratio > -1 && m.poisson_ratio < 0.5))
     check.fail("material.poisson_ratio", "must be in (-1, 0.5), got " + fmt(m.poisson_ratio));
   if (m.model == MaterialModel::DruckerPrager) {

@@ -9,6 +9,10 @@ namespace spsph::io::detail {
 
 namespace {
 
+/// Signal speeds beyond 1e5 m/s are mistyped numbers: sound is at most 2e4 m/s in any solid.
+constexpr double kMaxSoundSpeed = 1e5;
+constexpr const char* kMaxSoundSpeedWhy = " m/s (sound is at most 2e4 m/s in any solid)";
+
 void read_stabilisation(Section& s, MethodConfig& m) {
   Reader& r = s.reader();
   if (const toml::table* av = s.table("artificial_viscosity")) {
@@ -82,8 +86,12 @@ void check_method(const CaseConfig& c, const Checker& check) {
   check.in_closed("method.xsph_epsilon", me.xsph_epsilon, 0.0, 1.0);
   check.non_negative("method.damping", me.damping);
   check.non_negative("method.artificial_viscosity.alpha", me.av_alpha);
+  check.magnitude_at_most("method.artificial_viscosity.alpha", me.av_alpha, 10, " (the literature uses 0.01 to 2)");
   check.non_negative("method.artificial_viscosity.beta", me.av_beta);
+  check.magnitude_at_most("method.artificial_viscosity.beta", me.av_beta, 10, " (the literature uses 0 to 2)");
   check.non_negative("method.artificial_viscosity.sound_speed", me.av_sound_speed);
+  check.magnitude_at_most("method.artificial_viscosity.sound_speed", me.av_sound_speed, kMaxSoundSpeed,
+                          kMaxSoundSpeedWhy);
   if (me.method == Method::StressParticleSph && me.density == DensityMode::Continuity)
     check.fail("method.density", "stress_particle_sph supports constant density only (as in every thesis case)");
   check_stabilisation(c, check);

@@ -5,6 +5,8 @@
 #include <spsph/io/Names.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <set>
 #include <string>
 
@@ -28,6 +30,37 @@ void check_probe_field(const ProbeConfig& pr, const std::string& p, int dim, con
   }
   if (f->min_dim > dim)
     check.fail(p + ".field", "field " + in_quotes(pr.field) + " does not exist when dim = " + std::to_string(dim));
+}
+
+/// Distance from `point` to the nearest block's nodes (to their bounding box) [m], without
+/// overflow for far-away points.
+double distance_to_blocks(const CaseConfig& c, const Vec3& point) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const BlockConfig& b : c.blocks) {
+    const double shift = b.placement == Placement::CellCentred ? 0.5 : 0.0;
+    double largest_gap = 0, sum = 0;
+    for (int d = 0; d < c.dim; ++d) {
+      const double lo = b.origin[d] + shift * c.dx, hi = b.origin[d] + (b.count[d] - 1 + shift) * c.dx;
+      const double gap = std::max({0.0, lo - point[d], point[d] - hi});
+      largest_gap = std::max(largest_gap, gap);
+      sum += gap * gap;
+    }
+    best = std::min(best, largest_gap > 1e150 ? largest_gap : std::sqrt(sum));
+  }
+  return best;
+}
+
+/// A probe samples the particle nearest to its point at t = 0: a point farther than twice the
+/// kernel support from every node is a mistake (a wrong unit, a typo), not a measurement.
+void check_probe_point(const CaseConfig& c, const ProbeConfig& pr, const std::string& p, const Checker& check) {
+  const double h = c.method.h_over_dx * c.dx;
+  const double limit = 4 * h + (pr.set == "stress_points" ? c.dx : 0.0);
+  const double distance = distance_to_blocks(c, pr.point);
+  if (distance > limit)
+    check.fail(p + ".point",
+               fmt_vec(pr.point, c.dim) + " is " + fmt(distance) + " m from the nearest node, more than " + fmt(limit) +
+                   " m (twice the kernel support): a probe samples the particle nearest to its point at " +
+                   "t = 0, so the point must lie in the material");
 }
 
 }  // namespace
@@ -67,6 +100,7 @@ void check_probes(const CaseConfig& c, const Checker& check) {
     if (pr.set == "stress_points" && field && field->nodes_only)
       check.fail(p + ".field", "field " + in_quotes(pr.field) + " is a node quantity; use set = \"nodes\"");
     for (int d = 0; d < c.dim; ++d) check.finite(p + ".point", pr.point[d]);
+    check_probe_point(c, pr, p, check);
   }
 }
 

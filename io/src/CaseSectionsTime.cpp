@@ -2,11 +2,17 @@
 
 #include "CaseSections.hpp"
 
+#include <cmath>
 #include <string>
 
 namespace spsph::io::detail {
 
 namespace {
+
+/// Gravity beyond about 1000 g is a mistyped number: geotechnical centrifuge tests, the strongest
+/// body forces soil models meet, run at up to a few hundred g.
+constexpr double kMaxGravity = 1e4;
+constexpr const char* kMaxGravityWhy = " m/s^2 (about 1000 g; centrifuge tests reach a few hundred g)";
 
 /// time.max_steps: a step count > 0. A case file must give a count; -1 (unlimited) is the value
 /// TimeConfig holds when the key is absent, so only a CaseConfig may carry it.
@@ -55,7 +61,12 @@ GravityConfig read_gravity(Section& top, int dim) {
 }
 
 void check_gravity(const GravityConfig& g, int dim, const Checker& check) {
-  for (int d = 0; d < dim; ++d) check.finite("gravity.acceleration", g.acceleration[d]);
+  double g2 = 0;
+  for (int d = 0; d < dim; ++d) {
+    check.finite("gravity.acceleration", g.acceleration[d]);
+    g2 += g.acceleration[d] * g.acceleration[d];
+  }
+  check.magnitude_at_most("gravity.acceleration", std::sqrt(g2), kMaxGravity, kMaxGravityWhy);
   check.non_negative("gravity.ramp_time", g.ramp_time);
 }
 

@@ -43,6 +43,8 @@ void check_walls(const CaseConfig& c, const Checker& check) {
     if (!(w.beta_max >= 1 && w.beta_max <= 10))
       check.fail(p + ".beta_max", "must be in [1, 10] (the literature uses 1.5-2), got " + fmt(w.beta_max));
     check.non_negative(p + ".repulsive_sound_speed", w.repulsive_sound_speed);
+    check.magnitude_at_most(p + ".repulsive_sound_speed", w.repulsive_sound_speed, 1e5,
+                            " m/s (sound is at most 2e4 m/s in any solid)");
     if (w.beta_max != c.walls.front().beta_max) check.fail(p + ".beta_max", "all walls must use the same beta_max");
     if (me.cspm)
       check.fail(p, "dummy-node walls are not combined with method.cspm (CSPM is for node boundary conditions)");

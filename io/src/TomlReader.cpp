@@ -146,6 +146,10 @@ void Checker::finite(const std::string& key, double v) const {
   if (!std::isfinite(v)) fail(key, "must be finite, got " + fmt(v));
 }
 
+void Checker::magnitude_at_most(const std::string& key, double v, double limit, const std::string& why) const {
+  if (!(std::abs(v) <= limit)) fail(key, "magnitude " + fmt(std::abs(v)) + " is beyond " + fmt(limit) + why);
+}
+
 void Checker::unique_name(std::set<std::string>& seen, const std::string& key, const std::string& name,
                           const char* what) const {
   if (!seen.insert(name).second) fail(key, "duplicate " + std::string(what) + " name " + in_quotes(name));
@@ -169,8 +173,15 @@ void Reader::fail(const std::string& key, const toml::node* node, const std::str
 }
 
 Where Reader::lookup(const std::string& key) const {
-  const auto it = seen_.find(key);
-  if (it != seen_.end()) return it->second;
+  // A key the reader did not read itself, e.g. one point of `wall[0].points`, is on the line of the
+  // nearest enclosing key it read.
+  for (std::string k = key; !k.empty();) {
+    const auto it = seen_.find(k);
+    if (it != seen_.end()) return it->second;
+    const auto cut = k.find_last_of(".[");
+    if (cut == std::string::npos || cut == 0) break;
+    k.erase(cut);
+  }
   return where(key, nullptr);
 }
 

@@ -90,6 +90,8 @@ class Checker {
   void non_negative(const std::string& key, double v) const;
   void in_closed(const std::string& key, double v, double lo, double hi) const;
   void finite(const std::string& key, double v) const;
+  /// |v| <= limit; `why` says where the limit comes from, e.g. " m/s^2 (about 1000 g)".
+  void magnitude_at_most(const std::string& key, double v, double limit, const std::string& why) const;
   /// `name` is not in `seen` (then adds it): the names of [[block]], [[boundary]] and [[probe]]
   /// entries are unique; `what` names the entry kind in the message.
   void unique_name(std::set<std::string>& seen, const std::string& key, const std::string& name,
