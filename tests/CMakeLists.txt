@@ -47,7 +47,9 @@ set_tests_properties(app.no_subcommand_fails PROPERTIES WILL_FAIL TRUE LABELS ap
 # Bad case files: exit code 2, a message naming the key, nothing written.
 foreach(bad unknown_key:material.youngs_modulus missing_dx:dx zero_dx:dx negative_young_modulus:material.young_modulus
             poisson_ratio_half:material.poisson_ratio huge_h_over_dx:method.h_over_dx zero_end_time:time.end_time
-            unstable_dt:time.dt syntax_error:syntax_error.toml:2 plastic_model_1d:material.model)
+            unstable_dt:time.dt syntax_error:syntax_error.toml:2 plastic_model_1d:material.model
+            end_time_huge:time.end_time gravity_huge:gravity.acceleration probe_far:probe[0].point
+            block_huge:block[0].count deep_nesting:deep_nesting.toml:45 wall_far:wall[0].points[2])
   string(REPLACE ":" ";" parts "${bad}")
   list(GET parts 0 name)
   list(SUBLIST parts 1 -1 key_parts)

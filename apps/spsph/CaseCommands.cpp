@@ -57,7 +57,7 @@ std::string describe(const io::CaseConfig& c) {
 int run_validate(const RunCommandOptions& options, std::ostream& out, std::ostream& err) {
   try {
     const auto config = load_case(options);
-    check_case_supported(config);
+    check_case_set_up(config);  // everything run checks before it writes, nothing written
     const double dt = case_time_step(config);
     out << config.source << ": ok (" << describe(config) << ", dt = " << dt << " s)\n";
     return 0;
@@ -65,16 +65,24 @@ int run_validate(const RunCommandOptions& options, std::ostream& out, std::ostre
     err << "error: " << e.what() << "\n";
   } catch (const CaseSetupError& e) {
     err << "error: " << e.what() << "\n";
+  } catch (const std::exception& e) {
+    // A set-up failure no case check foresaw: a missing check, reported as a failure, not bad input.
+    err << "error: the set-up failed: " << e.what() << "\n";
+    return exit_failure;
   }
   return exit_bad_input;
 }
 
 int run_run(const RunCommandOptions& options, std::ostream& out, std::ostream& err) {
   io::CaseConfig config;
+  RunOptions run;
+  run.end_time = options.end_time;
+  run.max_steps = options.max_steps;
   try {
     config = load_case(options);
     check_case_supported(config);
     case_time_step(config);
+    check_run_length(config, run);
   } catch (const io::CaseError& e) {
     err << "error: " << e.what() << "\n";
     return exit_bad_input;
@@ -82,19 +90,8 @@ int run_run(const RunCommandOptions& options, std::ostream& out, std::ostream& e
     err << "error: " << e.what() << "\n";
     return exit_bad_input;
   }
-  if (options.end_time && !(*options.end_time > 0)) {
-    err << "error: --end-time must be > 0\n";
-    return exit_bad_input;
-  }
-  if (options.max_steps && *options.max_steps <= 0) {
-    err << "error: --max-steps must be > 0\n";
-    return exit_bad_input;
-  }
-  RunOptions run;
   run.output_directory = options.output_directory.empty() ? std::filesystem::path("out") / config.name
                                                           : std::filesystem::path(options.output_directory);
-  run.end_time = options.end_time;
-  run.max_steps = options.max_steps;
   run.log = options.quiet ? nullptr : &out;
   run.live_progress = !options.quiet && isatty(STDOUT_FILENO);
   try {

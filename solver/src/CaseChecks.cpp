@@ -7,25 +7,65 @@
 
 #include <spsph/io/Names.hpp>
 
+#include <cmath>
 #include <sstream>
 #include <string>
 
 namespace spsph {
 
+namespace {
+
+/// Most steps a run may take: 1e15 fits a long and a double exactly, and is more than any run
+/// finishes (a million steps per second for thirty years).
+constexpr double kMaxSteps = 1e15;
+
+/// RK4's stability limit on the negative real axis, |lambda dt| <= 2.785.
+constexpr double kMaxDampingTimesDt = 2.78;
+
+}  // namespace
+
 double case_time_step(const io::CaseConfig& config) {
   const double c = setup::sound_speed(config), h = setup::smoothing_length(config);
   const double limit = h / c;  // Courant number 1, Eq. (4.117)
-  if (!config.time.dt) return config.time.courant * h / c;
-  const double dt = *config.time.dt;
+  const double dt = config.time.dt ? *config.time.dt : config.time.courant * h / c;
   const double courant = c * dt / h;
-  if (courant > 1 && !config.time.force_dt) {
+  if (config.time.dt && courant > 1 && !config.time.force_dt) {
     std::ostringstream msg;
     msg << config.source << ": time.dt: " << dt << " s gives a Courant number c dt / h = " << courant
         << " > 1 (c = " << c << " m/s, h = " << h << " m; stable dt <= " << limit
         << " s); lower it or set time.force_dt = true";
     throw CaseSetupError(msg.str());
   }
+  // The damping term du/dt = -mu_d u: RK4 is stable for mu_d dt up to 2.78 (its stability region
+  // on the negative real axis).
+  if (config.method.damping * dt > kMaxDampingTimesDt && !config.time.force_dt) {
+    std::ostringstream msg;
+    msg << config.source << ": method.damping: " << config.method.damping << " 1/s with dt = " << dt
+        << " s gives mu_d dt = " << config.method.damping * dt << " > " << kMaxDampingTimesDt
+        << ", where RK4 is unstable; lower it (or dt), or set time.force_dt = true";
+    throw CaseSetupError(msg.str());
+  }
   return dt;
+}
+
+void check_run_length(const io::CaseConfig& config, const RunOptions& options) {
+  const bool from_option = options.end_time.has_value();
+  const std::string key = from_option ? "--end-time" : config.source + ": time.end_time";
+  const double end_time = options.end_time.value_or(config.time.end_time);
+  std::ostringstream msg;
+  msg << key << ": ";
+  if (!std::isfinite(end_time) || !(end_time > 0)) {
+    msg << "must be a finite time > 0 [s], got " << end_time;
+    throw CaseSetupError(msg.str());
+  }
+  if (options.max_steps && *options.max_steps <= 0) throw CaseSetupError("--max-steps: must be > 0");
+  const double dt = case_time_step(config);
+  const double steps = std::ceil(end_time / dt - 1e-9);
+  if (!(steps <= kMaxSteps)) {
+    msg << end_time << " s needs " << steps << " steps of dt = " << dt << " s, more than the " << kMaxSteps
+        << " a run may take";
+    throw CaseSetupError(msg.str());
+  }
 }
 
 void check_case_supported(const io::CaseConfig& config) {

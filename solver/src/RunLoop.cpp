@@ -114,6 +114,7 @@ RunResult run(const io::CaseConfig& config, const RunOptions& options) {
 RunResult run_case(const io::CaseConfig& config, const RunOptions& options) {
   check_case_supported(config);
   case_time_step(config);  // refuse before anything is written
+  check_run_length(config, options);
   switch (config.dim) {
     case 1:
       return setup::run<1>(config, options);

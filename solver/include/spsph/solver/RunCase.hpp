@@ -47,4 +47,14 @@ double case_time_step(const io::CaseConfig& config);
 /// 1D, the inside approach on cell-centred blocks. `spsph validate` and `run_case` call it.
 void check_case_supported(const io::CaseConfig& config);
 
+/// Throws CaseSetupError (naming --end-time, --max-steps or time.end_time) unless the end time is
+/// finite and > 0 and the run's step count, end time / dt, fits a step counter (at most 1e15
+/// steps). `spsph validate`, `spsph run` and `run_case` call it.
+void check_run_length(const io::CaseConfig& config, const RunOptions& options);
+
+/// Every set-up check run_case makes before it writes anything (the ones above, then the particle
+/// sets, walls, simulation and probes built as run_case builds them), writing nothing. Throws
+/// CaseSetupError. `spsph validate` calls it, so that a case it accepts also starts to run.
+void check_case_set_up(const io::CaseConfig& config);
+
 }  // namespace spsph
