@@ -1,6 +1,6 @@
 # spsph::core — particle data, smoothing kernels, lattices, material models (header-only templates)
 # plus the small compiled build-information unit.
-add_library(spsph_core STATIC src/BuildInfo.cpp)
+add_library(spsph_core STATIC src/BuildInfo.cpp src/ParallelSettings.cpp)
 add_library(spsph::core ALIAS spsph_core)
 set_target_properties(spsph_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
 target_include_directories(spsph_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -41,6 +41,24 @@ add_test(NAME app.info_json COMMAND spsph info --json)
 set_tests_properties(app.info_json PROPERTIES PASS_REGULAR_EXPRESSION "\"kokkos_backends\": \\[" LABELS app)
 add_test(NAME app.unknown_subcommand_fails COMMAND spsph frobnicate)
 set_tests_properties(app.unknown_subcommand_fails PROPERTIES WILL_FAIL TRUE LABELS app)
+# --help is spsph's (Kokkos' under --kokkos-help), unknown subcommands are named, --threads N, the
+# OpenMP wait policy (check_command_line.cmake).
+set(spsph_openmp OFF)
+if(SPSPH_BACKEND STREQUAL "OpenMP")
+  set(spsph_openmp ON)
+endif()
+foreach(mode help unknown threads)
+  add_test(NAME app.command_line.${mode}
+           COMMAND ${CMAKE_COMMAND} -DSPSPH=$<TARGET_FILE:spsph> -DMODE=${mode} -DOPENMP=${spsph_openmp}
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/command_line_out -P ${CMAKE_CURRENT_SOURCE_DIR}/check_command_line.cmake)
+  set_tests_properties(app.command_line.${mode} PROPERTIES LABELS app)
+endforeach()
+if(spsph_openmp)
+  add_test(NAME app.command_line.wait_policy
+           COMMAND ${CMAKE_COMMAND} -DSPSPH=$<TARGET_FILE:spsph> -DMODE=wait_policy
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_command_line.cmake)
+  set_tests_properties(app.command_line.wait_policy PROPERTIES LABELS app)
+endif()
 add_test(NAME app.no_subcommand_fails COMMAND spsph)
 set_tests_properties(app.no_subcommand_fails PROPERTIES WILL_FAIL TRUE LABELS app)
 

@@ -1,6 +1,7 @@
 #include "InfoCommand.hpp"
 
 #include <spsph/core/BuildInfo.hpp>
+#include <spsph/core/ParallelSettings.hpp>
 
 #include <string>
 
@@ -17,6 +18,7 @@ std::string join(const std::vector<std::string>& items, const char* sep) {
 int run_info(const InfoOptions& options, std::ostream& out) {
   const BuildInfo info = build_info();
   const int concurrency = default_concurrency();
+  const ParallelSettings parallel = parallel_settings();
   if (options.json) {
     out << "{\n"
         << "  \"spsph_version\": \"" << info.spsph_version << "\",\n"
@@ -26,6 +28,9 @@ int run_info(const InfoOptions& options, std::ostream& out) {
         << "  \"kokkos_backends\": [\"" << join(info.kokkos_backends, "\", \"") << "\"],\n"
         << "  \"backend\": \"" << info.default_backend << "\",\n"
         << "  \"concurrency\": " << concurrency << ",\n"
+        << "  \"threads\": " << parallel.threads << ",\n"
+        << "  \"wait_policy\": \"" << parallel.wait_policy << "\",\n"
+        << "  \"wait_policy_source\": \"" << parallel.wait_policy_source << "\",\n"
         << "  \"eigen_version\": \"" << info.eigen_version << "\",\n"
         << "  \"hdf5_version\": \"" << info.hdf5_version << "\"\n"
         << "}\n";
@@ -35,6 +40,7 @@ int run_info(const InfoOptions& options, std::ostream& out) {
       << "  Kokkos          " << info.kokkos_version << "\n"
       << "  Kokkos backends " << join(info.kokkos_backends, ", ") << "\n"
       << "  running on      " << info.default_backend << ", concurrency " << concurrency << "\n"
+      << "  parallel        " << parallel_description() << "\n"
       << "  Eigen           " << info.eigen_version << "\n"
       << "  HDF5            " << info.hdf5_version << "\n";
   return 0;

@@ -1,35 +1,56 @@
 // spsph — thin command-line driver. Each subcommand lives in its own file; this one only parses.
 //
-//   spsph info [--json]                      versions, Kokkos backends, concurrency, build type
-//   spsph run [CASE] [--out DIR] [--end-time T] [--max-steps N] [--set key=value]... [--quiet]
+//   spsph info [--json]                      versions, Kokkos backends, threads, build type
+//   spsph run [CASE] [--out DIR] [--end-time T] [--max-steps N] [--set key=value]... [--threads N] [--quiet]
 //   spsph validate CASE [--set key=value]... check a case without running it
 //   spsph cases                              list the bundled cases
 //   spsph render OUTPUT.h5 [--frame N|last] [--set S] [--field F] [--out FILE.png] ...
 //                                            a PNG picture of one frame of a run's output
+//   spsph --threads N SUBCOMMAND ...         N threads (OpenMP); also after `run`
+//   spsph --kokkos-help                      Kokkos' own options (--kokkos-threads=N, ...), accepted too
 //
 // CASE is a case file (TOML, docs/case-format.md) or the name of a bundled case. Exit codes: 0 ok,
-// 1 run-time failure, 2 bad input. Kokkos options (--kokkos-threads=N, ...) are accepted too.
+// 1 run-time failure, 2 bad input. OpenMP threads wait passively unless OMP_WAIT_POLICY is set.
 
 #include "BundledCases.hpp"
 #include "CaseCommands.hpp"
+#include "CommandLine.hpp"
 #include "InfoCommand.hpp"
 #include "RenderCommand.hpp"
 
 #include <spsph/core/BuildInfo.hpp>
+#include <spsph/core/ParallelSettings.hpp>
 
 #include <CLI/CLI.hpp>
 #include <Kokkos_Core.hpp>
 
 #include <cstdlib>
+#include <exception>
 #include <iostream>
 
 int main(int argc, char* argv[]) {
+  // Kokkos's OpenMP backend warns on stdout unless OMP_PROC_BIND is set; without a choice from the
+  // user, run unbound (what the OpenMP runtime does anyway) and keep the output clean.
+  setenv("OMP_PROC_BIND", "false", /*overwrite=*/0);
+  spsph::choose_default_wait_policy(argv);  // may re-execute spsph, before any OpenMP region
+
+  // Kokkos' options go to Kokkos alone: Kokkos::initialize would also take --help (printing its
+  // own option list) and --threads from spsph's command line.
+  spsph::app::SplitArguments args(argc, argv);
+  if (args.kokkos_help) return spsph::app::print_kokkos_help(args);
+
   CLI::App app{"spsph: Stress-Particle SPH for soil failure and landslide run-out"};
   app.set_version_flag("--version", spsph::build_info().spsph_version);
   app.require_subcommand(1);
+  app.failure_message(
+      [](const CLI::App*, const CLI::Error& e) { return "error: " + std::string(e.what()) + " (see spsph --help)\n"; });
+  app.footer("Kokkos' own options (--kokkos-threads=N, ...): spsph --kokkos-help");
+  int threads = 0;  // 0: Kokkos' default (OMP_NUM_THREADS, or every core)
+  const auto threads_help = "Number of threads (OpenMP; default: OMP_NUM_THREADS, or every core)";
+  app.add_option("--threads", threads, threads_help)->check(CLI::Range(1, 4096));
 
   spsph::app::InfoOptions info_options;
-  auto* info = app.add_subcommand("info", "Print versions, Kokkos backends, concurrency and build type");
+  auto* info = app.add_subcommand("info", "Print versions, Kokkos backends, threads and build type");
   info->add_flag("--json", info_options.json, "Print as JSON");
 
   spsph::app::RunCommandOptions run_options;
@@ -40,6 +61,7 @@ int main(int argc, char* argv[]) {
   run->add_option("--end-time", run_options.end_time, "Override time.end_time [s]");
   run->add_option("--max-steps", run_options.max_steps, "Stop after this many steps");
   run->add_option("--set", run_options.overrides, "Override a case key: --set time.end_time=2e-5 (repeatable)");
+  run->add_option("--threads", threads, threads_help)->check(CLI::Range(1, 4096));
   run->add_flag("--quiet", run_options.quiet, "No progress output");
 
   spsph::app::RunCommandOptions validate_options;
@@ -70,20 +92,24 @@ int main(int argc, char* argv[]) {
                      "Particle disc diameter in metres (default: the initial spacing, from frame 0)");
   render->add_flag("--quiet", render_options.quiet, "Do not print what was written");
 
-  // Kokkos's OpenMP backend warns on stdout unless OMP_PROC_BIND is set; without a choice from the
-  // user, run unbound (what the OpenMP runtime does anyway) and keep the output clean.
-  setenv("OMP_PROC_BIND", "false", /*overwrite=*/0);
-  // Kokkos strips its own --kokkos-* arguments from argv.
-  Kokkos::ScopeGuard kokkos(argc, argv);
+  if (const int rc = spsph::app::check_subcommand_word(app, args, std::cerr); rc != 0) return rc;
   try {
-    app.parse(argc, argv);
+    app.parse(static_cast<int>(args.spsph.size()), args.spsph.data());
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
-  if (info->parsed()) return spsph::app::run_info(info_options, std::cout);
-  if (run->parsed()) return spsph::app::run_run(run_options, std::cout, std::cerr);
-  if (validate->parsed()) return spsph::app::run_validate(validate_options, std::cout, std::cerr);
-  if (cases->parsed()) return spsph::app::run_cases(std::cout);
-  if (render->parsed()) return spsph::app::run_render(render_options, std::cout, std::cerr);
+
+  const spsph::app::KokkosSession kokkos(args, threads, std::cerr);
+  if (!kokkos.ok()) return 2;
+  try {
+    if (info->parsed()) return spsph::app::run_info(info_options, std::cout);
+    if (run->parsed()) return spsph::app::run_run(run_options, std::cout, std::cerr);
+    if (validate->parsed()) return spsph::app::run_validate(validate_options, std::cout, std::cerr);
+    if (cases->parsed()) return spsph::app::run_cases(std::cout);
+    if (render->parsed()) return spsph::app::run_render(render_options, std::cout, std::cerr);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
   return 2;
 }
