@@ -45,13 +45,33 @@ add_test(NAME app.info_json COMMAND spsph info --json)
 set_tests_properties(app.info_json PROPERTIES PASS_REGULAR_EXPRESSION "\"kokkos_backends\": \\[" LABELS app)
 add_test(NAME app.unknown_subcommand_fails COMMAND spsph frobnicate)
 set_tests_properties(app.unknown_subcommand_fails PROPERTIES WILL_FAIL TRUE LABELS app)
+# --help is spsph's (Kokkos' under --kokkos-help), unknown subcommands are named, --threads N, the
+# OpenMP wait policy (check_command_line.cmake).
+set(spsph_openmp OFF)
+if(SPSPH_BACKEND STREQUAL "OpenMP")
+  set(spsph_openmp ON)
+endif()
+foreach(mode help unknown threads)
+  add_test(NAME app.command_line.${mode}
+           COMMAND ${CMAKE_COMMAND} -DSPSPH=$<TARGET_FILE:spsph> -DMODE=${mode} -DOPENMP=${spsph_openmp}
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/command_line_out -P ${CMAKE_CURRENT_SOURCE_DIR}/check_command_line.cmake)
+  set_tests_properties(app.command_line.${mode} PROPERTIES LABELS app)
+endforeach()
+if(spsph_openmp)
+  add_test(NAME app.command_line.wait_policy
+           COMMAND ${CMAKE_COMMAND} -DSPSPH=$<TARGET_FILE:spsph> -DMODE=wait_policy
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_command_line.cmake)
+  set_tests_properties(app.command_line.wait_policy PROPERTIES LABELS app)
+endif()
 add_test(NAME app.no_subcommand_fails COMMAND spsph)
 set_tests_properties(app.no_subcommand_fails PROPERTIES WILL_FAIL TRUE LABELS app)
 
 # Bad case files: exit code 2, a message naming the key, nothing written.
 foreach(bad unknown_key:material.youngs_modulus missing_dx:dx zero_dx:dx negative_young_modulus:material.young_modulus
             poisson_ratio_half:material.poisson_ratio huge_h_over_dx:method.h_over_dx zero_end_time:time.end_time
-            unstable_dt:time.dt syntax_error:syntax_error.toml:2 plastic_model_1d:material.model)
+            unstable_dt:time.dt syntax_error:syntax_error.toml:2 plastic_model_1d:material.model
+            end_time_huge:time.end_time gravity_huge:gravity.acceleration probe_far:probe[0].point
+            block_huge:block[0].count deep_nesting:deep_nesting.toml:45 wall_far:wall[0].points[2])
   string(REPLACE ":" ";" parts "${bad}")
   list(GET parts 0 name)
   list(SUBLIST parts 1 -1 key_parts)
@@ -123,6 +143,8 @@ foreach(scenario restart_standard_sph restart_inside_sp2 restart_outside_iib sig
                    ${CMAKE_CURRENT_BINARY_DIR}/faults/${scenario} ${scenario})
   set_tests_properties(app.faults.${scenario} PROPERTIES LABELS app TIMEOUT 300)
 endforeach()
+
+add_subdirectory(fuzz)
 
 # Golden regression runs (tests/golden/golden_runs.txt): every bundled case and some variants for a
 # fixed number of steps must reproduce the recorded digests bitwise (probes, flow metrics, summary,

@@ -71,8 +71,9 @@ std::pair<io::CaseConfig, CaseText> restart_case(const RunCommandOptions& option
   const auto& info = checkpoint.info();
   const CaseText stored{info.case_source, info.case_text, info.case_overrides};
   if (options.case_path.empty() && !options.overrides.empty())
-    throw io::CheckpointMismatch("--set cannot change the case of a run being continued (--end-time and "
-                                 "--max-steps can run it longer)");
+    throw io::CheckpointMismatch(
+        "--set cannot change the case of a run being continued (--end-time and "
+        "--max-steps can run it longer)");
   if (!options.case_path.empty()) {
     const CaseText given = case_text_of(options);
     if (given.text != stored.text || given.overrides != stored.overrides)
@@ -105,7 +106,7 @@ std::string describe(const io::CaseConfig& c) {
 int run_validate(const RunCommandOptions& options, std::ostream& out, std::ostream& err) {
   try {
     const auto config = load_case(options);
-    check_case_supported(config);
+    check_case_set_up(config);  // everything run checks before it writes, nothing written
     const double dt = case_time_step(config);
     out << config.source << ": ok (" << describe(config) << ", dt = " << dt << " s)\n";
     return 0;
@@ -113,64 +114,73 @@ int run_validate(const RunCommandOptions& options, std::ostream& out, std::ostre
     err << "error: " << e.what() << "\n";
   } catch (const CaseSetupError& e) {
     err << "error: " << e.what() << "\n";
+  } catch (const std::exception& e) {
+    // A set-up failure no case check foresaw: a missing check, reported as a failure, not bad input.
+    err << "error: the set-up failed: " << e.what() << "\n";
+    return exit_failure;
   }
   return exit_bad_input;
 }
 
-int run_run(const RunCommandOptions& options, std::ostream& out, std::ostream& err) {
-  io::CaseConfig config;
-  CaseText text;
+namespace {
+
+/// The message and exit code of a failed `spsph run`, from the exception in flight: bad input
+/// (case, options, checkpoint, a busy or used directory) is 2, a run that failed is 1.
+int report_run_failure(std::ostream& err, const RunCommandOptions& options, const std::filesystem::path& out_dir) {
   try {
+    throw;
+  } catch (const io::CaseError& e) {
+    err << "error: " << e.what() << "\n";
+  } catch (const CaseSetupError& e) {
+    err << "error: " << e.what() << "\n";
+  } catch (const io::CheckpointError& e) {
+    err << "error: --restart " << e.what() << "\n";
+  } catch (const io::CheckpointMismatch& e) {
+    err << "error: --restart '" << options.restart << "': " << e.what() << "\n";
+  } catch (const OutputError& e) {
+    err << "error: " << e.what() << "\n";
+    return exit_failure;
+  } catch (const std::exception& e) {
+    if (out_dir.empty())  // before the run started: a set-up failure no case check foresaw
+      err << "error: the set-up failed: " << e.what() << "\n";
+    else
+      err << "error: run failed: " << e.what() << " (no complete output was left in " << out_dir.string() << ")\n";
+    return exit_failure;
+  }
+  return exit_bad_input;
+}
+
+}  // namespace
+
+int run_run(const RunCommandOptions& options, std::ostream& out, std::ostream& err) {
+  RunOptions run;
+  run.end_time = options.end_time;
+  run.max_steps = options.max_steps;
+  run.checkpoint_interval = options.checkpoint_every;
+  run.overwrite = options.overwrite;
+  run.log = options.quiet ? nullptr : &out;
+  run.live_progress = !options.quiet && isatty(STDOUT_FILENO);
+  try {
+    io::CaseConfig config;
     if (options.restart.empty()) {
-      text = case_text_of(options);
+      run.case_text = case_text_of(options);
       config = load_case(options);
     } else {
-      std::tie(config, text) = restart_case(options);
+      std::tie(config, run.case_text) = restart_case(options);
+      run.restart = std::filesystem::path(options.restart);
     }
     check_case_supported(config);
     case_time_step(config);
-  } catch (const io::CaseError& e) {
-    err << "error: " << e.what() << "\n";
-    return exit_bad_input;
-  } catch (const CaseSetupError& e) {
-    err << "error: " << e.what() << "\n";
-    return exit_bad_input;
-  } catch (const io::CheckpointError& e) {
-    err << "error: --restart " << e.what() << "\n";
-    return exit_bad_input;
-  } catch (const io::CheckpointMismatch& e) {
-    err << "error: --restart '" << options.restart << "': " << e.what() << "\n";
-    return exit_bad_input;
-  }
-  if (options.checkpoint_every && !(*options.checkpoint_every > 0 && std::isfinite(*options.checkpoint_every))) {
-    err << "error: --checkpoint-every must be > 0 and finite\n";
-    return exit_bad_input;
-  }
-  if (options.end_time && !(*options.end_time > 0)) {
-    err << "error: --end-time must be > 0\n";
-    return exit_bad_input;
-  }
-  if (options.max_steps && *options.max_steps <= 0) {
-    err << "error: --max-steps must be > 0\n";
-    return exit_bad_input;
-  }
-  RunOptions run;
-  // A restart continues in the checkpoint's directory unless --out names another.
-  if (!options.output_directory.empty())
-    run.output_directory = options.output_directory;
-  else if (!options.restart.empty())
-    run.output_directory = std::filesystem::absolute(options.restart).parent_path();
-  else
-    run.output_directory = std::filesystem::path("out") / config.name;
-  run.end_time = options.end_time;
-  run.max_steps = options.max_steps;
-  run.log = options.quiet ? nullptr : &out;
-  run.live_progress = !options.quiet && isatty(STDOUT_FILENO);
-  run.checkpoint_interval = options.checkpoint_every;
-  run.overwrite = options.overwrite;
-  run.case_text = text;
-  if (!options.restart.empty()) run.restart = std::filesystem::path(options.restart);
-  try {
+    check_run_length(config, run);
+    if (options.checkpoint_every && !(*options.checkpoint_every > 0 && std::isfinite(*options.checkpoint_every)))
+      throw CaseSetupError("--checkpoint-every: must be a finite time > 0 [s]");
+    // A restart continues in the checkpoint's directory unless --out names another.
+    if (!options.output_directory.empty())
+      run.output_directory = options.output_directory;
+    else if (!options.restart.empty())
+      run.output_directory = std::filesystem::absolute(options.restart).parent_path();
+    else
+      run.output_directory = std::filesystem::path("out") / config.name;
     const RunResult result = run_case(config, run);
     switch (result.status) {
       case RunStatus::Completed:
@@ -182,22 +192,8 @@ int run_run(const RunCommandOptions& options, std::ostream& out, std::ostream& e
         return exit_diverged;
     }
     return exit_failure;
-  } catch (const CaseSetupError& e) {
-    err << "error: " << e.what() << "\n";
-    return exit_bad_input;
-  } catch (const io::CheckpointError& e) {
-    err << "error: --restart " << e.what() << "\n";
-    return exit_bad_input;
-  } catch (const io::CheckpointMismatch& e) {
-    err << "error: --restart '" << options.restart << "': " << e.what() << "\n";
-    return exit_bad_input;
-  } catch (const OutputError& e) {
-    err << "error: " << e.what() << "\n";
-    return exit_failure;
-  } catch (const std::exception& e) {
-    err << "error: run failed: " << e.what() << " (no complete output was left in " << run.output_directory.string()
-        << ")\n";
-    return exit_failure;
+  } catch (...) {
+    return report_run_failure(err, options, run.output_directory);
   }
 }
 

@@ -1,6 +1,7 @@
 #include "InfoCommand.hpp"
 
 #include <spsph/core/BuildInfo.hpp>
+#include <spsph/core/ParallelSettings.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -19,6 +20,7 @@ std::string join(const std::vector<std::string>& items, const char* sep) {
 int run_info(const InfoOptions& options, std::ostream& out) {
   const BuildInfo info = build_info();
   const int concurrency = default_concurrency();
+  const ParallelSettings parallel = parallel_settings();
   if (options.json) {
     const nlohmann::ordered_json doc = {{"spsph_version", info.spsph_version},
                                         {"build_type", info.build_type},
@@ -27,6 +29,9 @@ int run_info(const InfoOptions& options, std::ostream& out) {
                                         {"kokkos_backends", info.kokkos_backends},
                                         {"backend", info.default_backend},
                                         {"concurrency", concurrency},
+                                        {"threads", parallel.threads},
+                                        {"wait_policy", parallel.wait_policy},
+                                        {"wait_policy_source", parallel.wait_policy_source},
                                         {"eigen_version", info.eigen_version},
                                         {"hdf5_version", info.hdf5_version}};
     out << doc.dump(2) << "\n";
@@ -36,6 +41,7 @@ int run_info(const InfoOptions& options, std::ostream& out) {
       << "  Kokkos          " << info.kokkos_version << "\n"
       << "  Kokkos backends " << join(info.kokkos_backends, ", ") << "\n"
       << "  running on      " << info.default_backend << ", concurrency " << concurrency << "\n"
+      << "  parallel        " << parallel_description() << "\n"
       << "  Eigen           " << info.eigen_version << "\n"
       << "  HDF5            " << info.hdf5_version << "\n";
   return 0;

@@ -6,6 +6,7 @@
 #include "RunOutput.hpp"
 
 #include <spsph/core/BuildInfo.hpp>
+#include <spsph/core/ParallelSettings.hpp>
 #include <spsph/io/CheckpointFile.hpp>
 #include <spsph/io/Names.hpp>
 
@@ -42,8 +43,7 @@ void log_start(std::ostream* log, const io::CaseConfig& config, Simulation<Dim, 
        << io::to_string(config.material.model) << ", " << method_description(config)
        << (points > 0 ? " (" + std::to_string(points) + " stress-points)" : "") << ", dt = " << dt << " s, "
        << total_steps << " steps to t = " << std::min(end_time, total_steps * dt)
-       << (total_steps < steps_to_end ? " s (--max-steps)" : " s") << ", on " << Exec::name() << " ("
-       << Exec().concurrency() << " threads)\n";
+       << (total_steps < steps_to_end ? " s (--max-steps)" : " s") << ", on " << parallel_description() << "\n";
 }
 
 /// The time loop's own bookkeeping between steps (also in checkpoints): when the next frame and
@@ -250,6 +250,7 @@ const char* to_string(RunStatus status) {
 RunResult run_case(const io::CaseConfig& config, const RunOptions& options) {
   check_case_supported(config);
   case_time_step(config);  // refuse before anything is written
+  check_run_length(config, options);
   switch (config.dim) {
     case 1:
       return setup::run<1>(config, options);
