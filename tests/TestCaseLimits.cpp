@@ -214,6 +214,20 @@ TEST(CaseLimits, EndTimesWhoseStepCountOverflowsAreRefusedNamingTheOption) {
   EXPECT_NE(what.find("b.toml: time.end_time: 1e+308 s needs"), std::string::npos) << what;
 }
 
+TEST(CaseLimits, OutputIntervalsShorterThanAStepAreRefused) {
+  // 1e-308 s: the run never got past its first frame (the next due time stayed put).
+  const auto tiny =
+      spsph::io::parse_case_string(bundled("slope_elastic_std"), "s.toml", {"time.output_interval=1e-308"});
+  const std::string what = setup_error(tiny).what();
+  EXPECT_NE(what.find("s.toml: time.output_interval: 1e-308 s is shorter than a step"), std::string::npos) << what;
+  for (const char* interval : {"0.0", "1e-3", "0.5"})  // none, every step (dt = 1e-3 s), every 500 steps
+    EXPECT_NO_THROW(
+        spsph::check_run_length(spsph::io::parse_case_string(bundled("slope_elastic_std"), "s.toml",
+                                                             {std::string("time.output_interval=") + interval}),
+                                spsph::RunOptions{}))
+        << interval;
+}
+
 TEST(CaseLimits, SetUpCheckFindsWhatOnlyRunFoundBefore) {
   // A box selector that lies in the material's bounding box of no node: the case reader cannot
   // know, the node lattice does.

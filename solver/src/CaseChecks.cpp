@@ -66,6 +66,15 @@ void check_run_length(const io::CaseConfig& config, const RunOptions& options) {
         << " a run may take";
     throw CaseSetupError(msg.str());
   }
+  // Frames are due every output_interval: one shorter than a step would never be passed (the next
+  // due time, advanced by the interval, stays put once the interval is below its rounding).
+  const double interval = config.time.output_interval;
+  if (interval > 0 && interval < dt * (1 - 1e-9)) {
+    std::ostringstream m;
+    m << config.source << ": time.output_interval: " << interval << " s is shorter than a step, dt = " << dt
+      << " s; give 0 (first and last frame only) or at least dt (a frame every step)";
+    throw CaseSetupError(m.str());
+  }
 }
 
 void check_case_supported(const io::CaseConfig& config) {
