@@ -174,6 +174,9 @@ TEST(CaseLimits, AbsurdMaterialsSpeedsAndSpacingsAreRefused) {
                  "initial_velocity[0].velocity", "beyond");
   expect_refused(bundled("slope_elastic_std"), {"boundary[0].fixed_velocity.x=2e4"}, "boundary[0].fixed_velocity.x",
                  "beyond");
+  // Read as a long, kept in an int by the phase: 2147483648 became negative (exit 1 in the set-up).
+  expect_refused(bundled("collapse_cohesive_coarse_sp"), {"stress_points.motion_filter_steps=2147483648"},
+                 "stress_points.motion_filter_steps", "must be in [1, 2147483647]");
 }
 
 TEST(CaseLimits, ProbesFarFromTheMaterialAreRefused) {

@@ -5,6 +5,7 @@
 
 #include <spsph/io/Names.hpp>
 
+#include <climits>
 #include <cmath>
 #include <string>
 
@@ -104,8 +105,9 @@ void check_motion(const CaseConfig& c, const StressPointLayoutName& layout, cons
   if (!(sp.motion_filter_distance >= 0) || !std::isfinite(sp.motion_filter_distance))
     check.fail("stress_points.motion_filter_distance",
                "must be >= 0 (in units of dx); got " + fmt(sp.motion_filter_distance));
-  if (sp.motion_filter_steps < 1)
-    check.fail("stress_points.motion_filter_steps", "must be >= 1; got " + std::to_string(sp.motion_filter_steps));
+  if (sp.motion_filter_steps < 1 || sp.motion_filter_steps > INT_MAX)  // the phase counts steps in an int
+    check.fail("stress_points.motion_filter_steps",
+               "must be in [1, " + std::to_string(INT_MAX) + "]; got " + std::to_string(sp.motion_filter_steps));
   if (!(sp.adaptation_speed >= 0) || !std::isfinite(sp.adaptation_speed))
     check.fail("stress_points.adaptation_speed", "must be >= 0 [m/s]; got " + fmt(sp.adaptation_speed));
 }
