@@ -17,7 +17,7 @@ constexpr const char* kDefaultedMarker = "SPSPH_DEFAULT_WAIT_POLICY";
 }  // namespace
 
 void choose_default_wait_policy(char* argv[]) {
-#if defined(KOKKOS_ENABLE_OPENMP)
+#if defined(KOKKOS_ENABLE_OPENMP) && !defined(SPSPH_BACKEND_SERIAL)  // a Serial build starts no threads
   if (const char* policy = std::getenv("OMP_WAIT_POLICY"); policy && *policy) return;
   setenv("OMP_WAIT_POLICY", "passive", 1);
   setenv(kDefaultedMarker, "1", 1);
@@ -34,7 +34,7 @@ ParallelSettings parallel_settings() {
   ParallelSettings s;
   s.backend = DefaultExecSpace::name();
   s.threads = static_cast<int>(DefaultExecSpace().concurrency());
-#if defined(KOKKOS_ENABLE_OPENMP)
+#if defined(KOKKOS_ENABLE_OPENMP) && !defined(SPSPH_BACKEND_SERIAL)  // a Serial build starts no threads
   if (const char* policy = std::getenv("OMP_WAIT_POLICY"); policy && *policy) {
     s.wait_policy = policy;
     std::transform(s.wait_policy.begin(), s.wait_policy.end(), s.wait_policy.begin(),
