@@ -217,12 +217,23 @@ TEST(CaseLimits, EndTimesWhoseStepCountOverflowsAreRefusedNamingTheOption) {
   EXPECT_NE(what.find("b.toml: time.end_time: 1e+308 s needs"), std::string::npos) << what;
 }
 
-TEST(CaseLimits, OutputIntervalsShorterThanAStepAreRefused) {
+TEST(CaseLimits, OutputAndCheckpointIntervalsShorterThanAStepAreRefused) {
   // 1e-308 s: the run never got past its first frame (the next due time stayed put).
   const auto tiny =
       spsph::io::parse_case_string(bundled("slope_elastic_std"), "s.toml", {"time.output_interval=1e-308"});
   const std::string what = setup_error(tiny).what();
   EXPECT_NE(what.find("s.toml: time.output_interval: 1e-308 s is shorter than a step"), std::string::npos) << what;
+  const auto checkpoints =
+      spsph::io::parse_case_string(bundled("slope_elastic_std"), "s.toml", {"output.checkpoint_interval=1e-308"});
+  const std::string checkpoint_what = setup_error(checkpoints).what();
+  EXPECT_NE(checkpoint_what.find("s.toml: output.checkpoint_interval: 1e-308 s is shorter than a step"),
+            std::string::npos)
+      << checkpoint_what;
+  spsph::RunOptions every;
+  every.checkpoint_interval = 1e-9;
+  const std::string option_what =
+      setup_error(spsph::io::parse_case_string(bundled("slope_elastic_std"), "s.toml"), every).what();
+  EXPECT_EQ(option_what.rfind("--checkpoint-every: 1e-09 s is shorter than a step", 0), 0u) << option_what;
   for (const char* interval : {"0.0", "1e-3", "0.5"})  // none, every step (dt = 1e-3 s), every 500 steps
     EXPECT_NO_THROW(
         spsph::check_run_length(spsph::io::parse_case_string(bundled("slope_elastic_std"), "s.toml",

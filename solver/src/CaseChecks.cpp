@@ -66,15 +66,21 @@ void check_run_length(const io::CaseConfig& config, const RunOptions& options) {
         << " a run may take";
     throw CaseSetupError(msg.str());
   }
-  // Frames are due every output_interval: one shorter than a step would never be passed (the next
-  // due time, advanced by the interval, stays put once the interval is below its rounding).
-  const double interval = config.time.output_interval;
-  if (interval > 0 && interval < dt * (1 - 1e-9)) {
+  // Frames and checkpoints are due every interval: one shorter than a step would never be passed
+  // (the next due time, advanced by the interval, stays put once the interval is below its rounding).
+  auto check_interval = [&](const std::string& interval_key, double interval, const char* zero, const char* each) {
+    if (!(interval > 0 && interval < dt * (1 - 1e-9))) return;
     std::ostringstream m;
-    m << config.source << ": time.output_interval: " << interval << " s is shorter than a step, dt = " << dt
-      << " s; give 0 (first and last frame only) or at least dt (a frame every step)";
+    m << interval_key << ": " << interval << " s is shorter than a step, dt = " << dt << " s; give 0 (" << zero
+      << ") or at least dt (" << each << ")";
     throw CaseSetupError(m.str());
-  }
+  };
+  check_interval(config.source + ": time.output_interval", config.time.output_interval, "first and last frame only",
+                 "a frame every step");
+  check_interval(
+      options.checkpoint_interval ? std::string("--checkpoint-every") : config.source + ": output.checkpoint_interval",
+      options.checkpoint_interval.value_or(config.output.checkpoint_interval), "no checkpoints",
+      "a checkpoint every step");
 }
 
 void check_case_supported(const io::CaseConfig& config) {

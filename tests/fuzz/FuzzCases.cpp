@@ -215,6 +215,11 @@ int main(int argc, char** argv) {
       {"--threads", "abc"},
       {"--threads", "1"},
       {"--frobnicate"},
+      {"--checkpoint-every", "1e-308"},
+      {"--checkpoint-every", "inf"},
+      {"--checkpoint-every", "0"},
+      {"--set", "output.checkpoint_interval=1e-308"},
+      {"--restart", "no_such_checkpoint.h5"},
       {"--set"},
   };
   for (std::size_t k = 0; k < option_mutants.size(); ++k) {

@@ -78,9 +78,10 @@ double case_time_step(const io::CaseConfig& config);
 /// 1D, the inside approach on cell-centred blocks. `spsph validate` and `run_case` call it.
 void check_case_supported(const io::CaseConfig& config);
 
-/// Throws CaseSetupError (naming --end-time, --max-steps, time.end_time or time.output_interval)
-/// unless the end time is finite and > 0, the run's step count, end time / dt, fits a step counter
-/// (at most 1e15 steps), and time.output_interval is 0 or at least dt. `spsph validate`, `spsph
+/// Throws CaseSetupError (naming --end-time, --max-steps, time.end_time, time.output_interval,
+/// --checkpoint-every or output.checkpoint_interval) unless the end time is finite and > 0, the
+/// run's step count, end time / dt, fits a step counter (at most 1e15 steps), and the output and
+/// checkpoint intervals are 0 or at least dt. `spsph validate`, `spsph
 /// run` and `run_case` call it.
 void check_run_length(const io::CaseConfig& config, const RunOptions& options);
 
