@@ -152,7 +152,7 @@ int main(int argc, char** argv) {
   }
   Tally validate;
   std::vector<bool> accepted(jobs.size(), false);
-  limits.wall = std::chrono::seconds(30);
+  limits.wall = std::chrono::seconds(120);  // a hang, not a loaded machine (validate takes 0.1-0.3 s)
   run_all(commands, opt.jobs, limits, [&](std::size_t i, const Outcome& o) {
     std::string problem;
     if (o.exit_code == 0 && !o.timed_out && !o.signal) {
@@ -236,8 +236,9 @@ int main(int argc, char** argv) {
     commands.push_back(c);
   }
   Tally run;
-  std::vector<fs::path> keep;  // the case files of run defects
-  limits.wall = std::chrono::seconds(120);
+  std::vector<fs::path> keep;               // the case files of run defects
+  std::vector<std::string> diverged;        // clean, but worth a look: valid cases that blow up at once
+  limits.wall = std::chrono::seconds(300);  // 2 steps of the largest case take about 1 s
   run_all(commands, opt.jobs, limits, [&](std::size_t i, const Outcome& o) {
     const Job& r = runs[i];
     std::string problem;
@@ -254,6 +255,7 @@ int main(int argc, char** argv) {
     }
     if (problem.empty()) {
       ++run.exits[o.exit_code];
+      if (o.exit_code == 3) diverged.push_back(r.label + ": " + first_line(o.err));
       fs::remove_all(r.out_dir);
       fs::remove(r.out_dir.string() + ".out");
       fs::remove(r.out_dir.string() + ".err");
@@ -270,6 +272,7 @@ int main(int argc, char** argv) {
             << ") to spsph validate: " << validate.counts() << "\n"
             << "fuzz: " << runs.size() - option_mutants.size() << " valid mutants and " << option_mutants.size()
             << " bad options to spsph run --max-steps 2: " << run.counts() << "\n";
+  for (const auto& d : diverged) std::cout << "diverged (exit 3, clean) " << d << "\n";
   for (const auto* t : {&validate, &run})
     for (const auto& d : t->defects) std::cout << "DEFECT " << d << "\n";
   if (!validate.defects.empty() || !run.defects.empty()) {
