@@ -156,3 +156,16 @@ if(SPSPH_H5DUMP AND NOT SPSPH_BACKEND STREQUAL "Cuda")
                    ${CMAKE_CURRENT_BINARY_DIR}/golden_runs)
   set_tests_properties(regression.golden_runs PROPERTIES LABELS regression TIMEOUT 900)
 endif()
+
+# The water phase (thesis Chapter 8) on whole cases: still water stays hydrostatic, and the water
+# column's surge front and height against Martin & Moyce's (1952) experiment (tests/water/).
+add_test(NAME water.hydrostatic_tank
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/water/run_case_check.sh $<TARGET_FILE:spsph>
+                 ${PROJECT_SOURCE_DIR}/cases/water_tank_hydrostatic.toml ${CMAKE_CURRENT_BINARY_DIR}/water_tank_out
+                 ${CMAKE_CURRENT_SOURCE_DIR}/water/check_hydrostatic.py)
+set_tests_properties(water.hydrostatic_tank PROPERTIES LABELS "regression;water" SKIP_RETURN_CODE 77 TIMEOUT 900)
+add_test(NAME water.column_vs_martin_moyce
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/water/run_case_check.sh $<TARGET_FILE:spsph>
+                 ${PROJECT_SOURCE_DIR}/cases/water_column_coarse.toml ${CMAKE_CURRENT_BINARY_DIR}/water_column_out
+                 ${CMAKE_CURRENT_SOURCE_DIR}/water/check_water_column.py --dx 0.04)
+set_tests_properties(water.column_vs_martin_moyce PROPERTIES LABELS "regression;water" SKIP_RETURN_CODE 77 TIMEOUT 900)

@@ -348,7 +348,7 @@ TEST(CaseFile, BlockMustBeAnArrayOfTables) {
 
 TEST(CaseFile, UnknownEnumValue) {
   expect_error_at(case_1d(), "name = \"standard_sph\"", "name = \"standard\"", "method.name",
-                  "expected one of standard_sph, stress_particle_sph; got \"standard\"");
+                  "expected one of standard_sph, stress_particle_sph, wcsph; got \"standard\"");
   expect_error_at(case_1d(), "model = \"linear_elastic\"", "model = \"elastic\"", "material.model", "expected one of");
   expect_error_at(case_2d(), "placement = \"cell_centred\"", "placement = \"centred\"", "block[0].placement",
                   "expected one of node_centred, cell_centred");

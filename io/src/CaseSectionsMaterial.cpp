@@ -18,9 +18,10 @@ MaterialConfig read_material(Section& top, int dim) {
   const std::vector<std::string_view> dp = {"cohesion", "friction_angle", "dilatancy_angle"};
   const std::vector<std::string_view> pvm = {"yield_stress", "fluidity", "rate_exponent", "softening_modulus",
                                              "strength_reduction_rate"};
-  std::vector<std::string_view> allowed = {"model", "density", "young_modulus", "poisson_ratio"};
-  allowed.insert(allowed.end(), dp.begin(), dp.end());
-  allowed.insert(allowed.end(), pvm.begin(), pvm.end());
+  const std::vector<std::string_view> elastic = {"young_modulus", "poisson_ratio"};
+  const std::vector<std::string_view> water = {"sound_speed", "tait_exponent"};
+  std::vector<std::string_view> allowed = {"model", "density"};
+  for (const auto* keys : {&elastic, &dp, &pvm, &water}) allowed.insert(allowed.end(), keys->begin(), keys->end());
   Section s(top.reader(), *t, "material", allowed);
 
   MaterialConfig m;
@@ -32,8 +33,18 @@ MaterialConfig read_material(Section& top, int dim) {
     if (m.model != MaterialModel::DruckerPrager) s.forbid(k, "not a parameter of " + model_name);
   for (const auto& k : pvm)
     if (m.model != MaterialModel::PerzynaVonMises) s.forbid(k, "not a parameter of " + model_name);
+  const bool is_water = m.model == MaterialModel::Water;
+  for (const auto& k : water)
+    if (!is_water) s.forbid(k, "not a parameter of " + model_name);
+  for (const auto& k : elastic)
+    if (is_water) s.forbid(k, "not a parameter of water (inviscid, Tait's equation of state: sound_speed)");
 
   m.density = s.required_number("density");
+  if (is_water) {
+    m.sound_speed = s.required_number("sound_speed", " (the numerical sound speed c0 of Eq. (8.49) [m/s])");
+    m.tait_exponent = s.number("tait_exponent", m.tait_exponent);
+    return m;
+  }
   m.young_modulus = s.required_number("young_modulus");
   m.poisson_ratio =
       dim >= 2 ? s.required_number("poisson_ratio", " (required when dim >= 2)") : s.number("poisson_ratio", 0.0);
@@ -54,6 +65,13 @@ MaterialConfig read_material(Section& top, int dim) {
 void check_material(const MaterialConfig& m, const Checker& check) {
   check.positive("material.density", m.density);
   check.magnitude_at_most("material.density", m.density, 1e5, " kg/m^3 (the densest metals are 2.3e4)");
+  if (m.model == MaterialModel::Water) {
+    check.positive("material.sound_speed", m.sound_speed);
+    check.magnitude_at_most("material.sound_speed", m.sound_speed, 1e5, " m/s (water's real one is 1480)");
+    if (!(m.tait_exponent >= 1 && m.tait_exponent <= 20))
+      check.fail("material.tait_exponent", "must be in [1, 20] (water: 7), got " + fmt(m.tait_exponent));
+    return;
+  }
   check.positive("material.young_modulus", m.young_modulus);
   check.magnitude_at_most("material.young_modulus", m.young_modulus, 1e13, " Pa (diamond: 1.2e12)");
   if (!(m.poisson_ratio > -1 && m.poisson_ratio < 0.5))

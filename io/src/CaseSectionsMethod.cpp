@@ -54,16 +54,59 @@ void check_stabilisation(const CaseConfig& c, const Checker& check) {
   }
 }
 
+/// The water phase (wcsph) and the water material go together; what a water phase does not have.
+void check_water_method(const CaseConfig& c, const Checker& check) {
+  const MethodConfig& me = c.method;
+  const bool wcsph = me.method == Method::WeaklyCompressibleSph;
+  const bool water = c.material.model == MaterialModel::Water;
+  if (wcsph && !water)
+    check.fail("material.model", in_quotes(to_string(c.material.model)) +
+                                     " is a soil model; a wcsph (water) phase needs material.model = \"water\"");
+  if (water && !wcsph)
+    check.fail("method.name", "material.model = \"water\" is simulated by method.name = \"wcsph\", got " +
+                                  in_quotes(to_string(me.method)));
+  if (me.initial_pressure_given && !wcsph)
+    check.fail("method.initial_pressure", "is a water (wcsph) option; soil starts stress-free");
+  if (me.density_diffusion != 0 && !wcsph) check.fail("method.density_diffusion", "is a water (wcsph) option");
+  check.in_closed("method.density_diffusion", me.density_diffusion, 0.0, 1.0);
+  if (!wcsph) return;
+  if (me.density != DensityMode::Continuity)
+    check.fail("method.density", "a wcsph phase evolves its density by continuity (Eq. (8.38)); remove the key");
+  if (me.cspm) check.fail("method.cspm", "is not available for a wcsph (water) phase");
+  if (me.damping > 0) check.fail("method.damping", "is not available for a wcsph (water) phase");
+  if (me.initial_pressure_given && me.initial_pressure == InitialPressure::Hydrostatic && c.gravity.ramp_time > 0)
+    check.fail("method.initial_pressure",
+               "\"hydrostatic\" balances the gravity at t = 0, which gravity.ramp_time makes zero; use \"zero\"");
+  if (!c.boundaries.empty())
+    check.fail("boundary", "node boundary groups are not available for a wcsph phase; use [[wall]]");
+  if (c.dim == 1) check.fail("method.name", "wcsph is implemented in 2D and 3D (walls in 2D)");
+  for (std::size_t w = 0; w < c.walls.size(); ++w)
+    if (c.walls[w].repulsive_force)
+      check.fail(index_key("wall", w) + ".repulsive_force",
+                 "water is held by the dummy nodes' pressure (Dalrymple & Knio); the repulsive force is for soil");
+  for (std::size_t p = 0; p < c.probes.size(); ++p)
+    if (c.probes[p].field == "eps_p")
+      check.fail(index_key("probe", p) + ".field", "water has no plastic strain; use \"syy\" (-p_w) or \"uy\"");
+}
+
 }  // namespace
 
 MethodConfig read_method(Section& top) {
   MethodConfig m;
   const toml::table* t = top.table("method");
   if (!t) return m;
-  Section s(top.reader(), *t, "method",
-            {"name", "kernel", "h_over_dx", "density", "cspm", "update_positions", "xsph_epsilon", "damping",
-             "artificial_viscosity", "artificial_stress", "particle_shifting"});
+  Section s(
+      top.reader(), *t, "method",
+      {"name", "kernel", "h_over_dx", "density", "cspm", "update_positions", "xsph_epsilon", "damping",
+       "artificial_viscosity", "artificial_stress", "particle_shifting", "initial_pressure", "density_diffusion"});
   if (const auto n = s.choice("name", kMethodNames)) m.method = *n;
+  // Water always evolves its density by continuity (8.38): the pressure follows from it.
+  if (m.method == Method::WeaklyCompressibleSph) m.density = DensityMode::Continuity;
+  if (const auto p = s.choice("initial_pressure", kInitialPressureNames)) {
+    m.initial_pressure = *p;
+    m.initial_pressure_given = true;
+  }
+  m.density_diffusion = s.number("density_diffusion", m.density_diffusion);
   m.kernel = s.string("kernel").value_or(m.kernel);
   m.h_over_dx = s.number("h_over_dx", m.h_over_dx);
   if (const auto d = s.choice("density", kDensityModeNames)) m.density = *d;
@@ -95,6 +138,7 @@ void check_method(const CaseConfig& c, const Checker& check) {
   if (me.method == Method::StressParticleSph && me.density == DensityMode::Continuity)
     check.fail("method.density", "stress_particle_sph supports constant density only (as in every thesis case)");
   check_stabilisation(c, check);
+  check_water_method(c, check);
 }
 
 }  // namespace spsph::io::detail

@@ -14,7 +14,10 @@ LinearElastic make_elastic(const io::MaterialConfig& m) {
 }
 
 double sound_speed(const io::CaseConfig& config) {
-  return std::max(make_elastic(config.material).sound_speed(config.material.density), config.method.av_sound_speed);
+  const double material = config.material.model == io::MaterialModel::Water
+                              ? config.material.sound_speed
+                              : make_elastic(config.material).sound_speed(config.material.density);
+  return std::max(material, config.method.av_sound_speed);
 }
 
 double smoothing_length(const io::CaseConfig& config) { return config.method.h_over_dx * config.dx; }

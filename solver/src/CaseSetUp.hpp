@@ -8,6 +8,7 @@
 #include <spsph/core/NodeSet.hpp>
 #include <spsph/core/StressPointSet.hpp>
 #include <spsph/core/materials/LinearElastic.hpp>
+#include <spsph/core/materials/TaitWater.hpp>
 #include <spsph/io/CaseConfig.hpp>
 #include <spsph/kernels/NodeConstraints.hpp>
 #include <spsph/solver/DummyWalls.hpp>
@@ -67,6 +68,11 @@ template <int Dim>
 void set_common_settings(const io::CaseConfig& config, SphSettings<Dim>& settings);
 
 LinearElastic make_elastic(const io::MaterialConfig& m);
+/// Tait's equation of state of material.model = "water".
+TaitWater make_water(const io::MaterialConfig& m);
+/// Whether a wcsph case starts hydrostatic (method.initial_pressure; by default unless gravity is
+/// ramped up from zero).
+bool hydrostatic_start(const io::CaseConfig& config);
 double smoothing_length(const io::CaseConfig& config);
 /// The signal speed of the Courant condition: the material's sqrt(E / rho), or the AV's c when
 /// that is larger (Bui et al. 2008 and the thesis take c = 600 m/s for the soil cases).

@@ -13,8 +13,8 @@ namespace spsph::setup {
 
 namespace {
 
-/// The set's non-empty fields among position, velocity, displacement, stress, plastic strain and
-/// density, in that order.
+/// The set's non-empty fields among position, velocity, displacement, stress, plastic strain,
+/// density and pore pressure, in that order.
 template <int Dim>
 io::ParticleFrame particle_frame(const std::string& set, const ParticleFieldViews<Dim, MS>& f) {
   io::ParticleFrame frame;
@@ -26,8 +26,10 @@ io::ParticleFrame particle_frame(const std::string& set, const ParticleFieldView
   if (f.displacement.extent(0) > 0)
     frame.fields.push_back({"displacement", Dim, flatten(f.displacement), io::FieldKind::Vector});
   frame.fields.push_back({"stress", StressLayout<Dim>::count, flatten(f.stress), io::FieldKind::Components});
-  frame.fields.push_back({"plastic_strain", 1, flatten(f.plastic_strain), io::FieldKind::Auto});
+  if (f.plastic_strain.extent(0) > 0)
+    frame.fields.push_back({"plastic_strain", 1, flatten(f.plastic_strain), io::FieldKind::Auto});
   if (f.density.extent(0) > 0) frame.fields.push_back({"density", 1, flatten(f.density), io::FieldKind::Auto});
+  if (f.pressure.extent(0) > 0) frame.fields.push_back({"pressure", 1, flatten(f.pressure), io::FieldKind::Auto});
   return frame;
 }
 

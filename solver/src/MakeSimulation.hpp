@@ -17,11 +17,14 @@ template <int Dim>
 SimulationPtr<Dim> make_standard_sph_simulation(const io::CaseConfig& config, std::ostream* log);
 template <int Dim>
 SimulationPtr<Dim> make_stress_particle_simulation(const io::CaseConfig& config, std::ostream* log);
+template <int Dim>
+SimulationPtr<Dim> make_water_simulation(const io::CaseConfig& config, std::ostream* log);
 
 /// The simulation the case's method.name asks for.
 template <int Dim>
 SimulationPtr<Dim> make_simulation(const io::CaseConfig& config, std::ostream* log) {
   if (config.method.method == io::Method::StressParticleSph) return make_stress_particle_simulation<Dim>(config, log);
+  if (config.method.method == io::Method::WeaklyCompressibleSph) return make_water_simulation<Dim>(config, log);
   return make_standard_sph_simulation<Dim>(config, log);
 }
 

@@ -53,8 +53,11 @@ auto with_material_and_kernel(const io::CaseConfig& config, F&& f) {
       vp.strength_reduction_rate = m.strength_reduction_rate;
       return with(vp);
     }
+    case io::MaterialModel::Water:  // a wcsph phase (WaterSetUp.cpp), never a soil phase
+      break;
   }
-  // check_case_supported refuses plastic models in 1D (CaseChecks.cpp).
+  // check_case_supported refuses plastic models in 1D (CaseChecks.cpp); the case reader refuses
+  // water with a soil method.
   throw std::logic_error(std::string("material.model \"") + io::to_string(m.model) + "\" passed the case checks in " +
                          std::to_string(Dim) + "D");
 }

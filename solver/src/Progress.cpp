@@ -62,6 +62,12 @@ void ProgressReporter::finish() {
 
 namespace {
 
+std::string format_number(double value) {
+  std::ostringstream s;
+  s << value;
+  return s.str();
+}
+
 /// Stress-points of motion (D)/(E) that take the nodes' XSPH moves (stress_points.xsph).
 bool stress_points_move_with_xsph(const io::CaseConfig& config) {
   const auto motion = config.stress_points.motion;
@@ -74,6 +80,8 @@ bool stress_points_move_with_xsph(const io::CaseConfig& config) {
 
 std::string method_description(const io::CaseConfig& config) {
   if (config.method.method == io::Method::StandardSph) return "standard_sph";
+  if (config.method.method == io::Method::WeaklyCompressibleSph)
+    return "wcsph, Tait c0 = " + format_number(config.material.sound_speed) + " m/s";
   const auto& sp = config.stress_points;
   return std::string("stress_particle_sph, ") + io::to_string(sp.approach) + " " + sp.configuration + ", " +
          io::to_string(sp.transfer) + " transfer" +

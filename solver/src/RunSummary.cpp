@@ -41,7 +41,7 @@ void add_end_state_metrics(const io::CaseConfig& config, Simulation<Dim, MS>& si
     }
     kinetic += 0.5 * m[i] * u2;
     max_disp = std::max(max_disp, std::sqrt(d2));
-    max_eps = std::max(max_eps, eps[i]);
+    if (!eps.empty()) max_eps = std::max(max_eps, eps[i]);  // water has no plastic strain
   }
   summary.metrics = {{"dt", simulation.dt()},
                      {"kinetic_energy", kinetic},

@@ -13,8 +13,11 @@ namespace spsph::io {
 
 using Vec3 = std::array<double, 3>;
 
-enum class Method { StandardSph, StressParticleSph };
-enum class MaterialModel { LinearElastic, DruckerPrager, PerzynaVonMises };
+/// WeaklyCompressibleSph is the water phase of Chapter 8 (material.model = "water").
+enum class Method { StandardSph, StressParticleSph, WeaklyCompressibleSph };
+enum class MaterialModel { LinearElastic, DruckerPrager, PerzynaVonMises, Water };
+/// The water's pressure at t = 0: zero, or hydrostatic under the gravity at t = 0.
+enum class InitialPressure { Zero, Hydrostatic };
 enum class DensityMode { Constant, Continuity };
 enum class Placement { NodeCentred, CellCentred };
 
@@ -42,6 +45,9 @@ struct MaterialConfig {
   double rate_exponent = 1;            // N [-]
   double softening_modulus = 0;        // H [Pa], Eq. (3.27); negative softens
   double strength_reduction_rate = 0;  // a [1/s] in Y = (1 - a t) Y_0, Eq. (5.1)
+  // Water (Tait's equation of state, Eq. (8.49)); density is the reference rho_w0
+  double sound_speed = 0;    // c0 [m/s], numerical (about 10x the fastest flow)
+  double tait_exponent = 7;  // gamma [-]
 };
 
 /// Selects nodes for a boundary group or an initial condition.
@@ -105,6 +111,11 @@ struct MethodConfig {
   double av_beta = 0;
   double av_sound_speed = 0;  // c in the AV [m/s]; 0: the material's sqrt(E / rho)
   double damping = 0;         // mu_d [1/s], Eq. (4.74)
+  /// wcsph: the pressure at t = 0 (default: hydrostatic, unless gravity is ramped from zero).
+  InitialPressure initial_pressure = InitialPressure::Hydrostatic;
+  bool initial_pressure_given = false;
+  /// wcsph: delta of the density diffusion (delta-SPH with the hydrostatic correction); 0: none.
+  double density_diffusion = 0;
   ArtificialStressConfig artificial_stress;
   ParticleShiftingConfig particle_shifting;
 };

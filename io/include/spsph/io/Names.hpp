@@ -9,15 +9,22 @@
 
 namespace spsph::io {
 
-inline constexpr std::array<Named<Method>, 2> kMethodNames{{
+inline constexpr std::array<Named<Method>, 3> kMethodNames{{
     {Method::StandardSph, "standard_sph"},
     {Method::StressParticleSph, "stress_particle_sph"},
+    {Method::WeaklyCompressibleSph, "wcsph"},
 }};
 
-inline constexpr std::array<Named<MaterialModel>, 3> kMaterialModelNames{{
+inline constexpr std::array<Named<MaterialModel>, 4> kMaterialModelNames{{
     {MaterialModel::LinearElastic, "linear_elastic"},
     {MaterialModel::DruckerPrager, "drucker_prager"},
     {MaterialModel::PerzynaVonMises, "perzyna_von_mises"},
+    {MaterialModel::Water, "water"},
+}};
+
+inline constexpr std::array<Named<InitialPressure>, 2> kInitialPressureNames{{
+    {InitialPressure::Zero, "zero"},
+    {InitialPressure::Hydrostatic, "hydrostatic"},
 }};
 
 inline constexpr std::array<Named<DensityMode>, 2> kDensityModeNames{{

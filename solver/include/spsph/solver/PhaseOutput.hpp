@@ -12,12 +12,14 @@
 namespace spsph {
 
 /// The fields of one particle set. Views the set does not have are empty (extent 0): stress-points
-/// have no displacement, and carry no density in output.
+/// have no displacement, and carry no density in output; soil has no pore pressure unless coupled
+/// with water, water no plastic strain.
 template <int Dim, class MemorySpace>
 struct ParticleFieldViews {
   VectorField<Dim, MemorySpace> position, velocity, displacement;
   ComponentField<StressLayout<Dim>::count, MemorySpace> stress;
   ScalarField<MemorySpace> plastic_strain, mass, density;
+  ScalarField<MemorySpace> pressure;  // p_w [Pa]: water nodes (and soil nodes coupled with water)
   std::size_t size() const { return position.extent(0); }
 };
 
