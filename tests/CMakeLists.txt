@@ -71,7 +71,9 @@ foreach(bad unknown_key:material.youngs_modulus missing_dx:dx zero_dx:dx negativ
             poisson_ratio_half:material.poisson_ratio huge_h_over_dx:method.h_over_dx zero_end_time:time.end_time
             unstable_dt:time.dt syntax_error:syntax_error.toml:2 plastic_model_1d:material.model
             end_time_huge:time.end_time gravity_huge:gravity.acceleration probe_far:probe[0].point
-            block_huge:block[0].count deep_nesting:deep_nesting.toml:45 wall_far:wall[0].points[2])
+            block_huge:block[0].count deep_nesting:deep_nesting.toml:45 wall_far:wall[0].points[2]
+            coupling_missing_phase:coupling.water solid_fraction_one:coupling.solid_fraction
+            water_phase_soil_material:material.model drag_without_reynolds:coupling.particle_reynolds)
   string(REPLACE ":" ";" parts "${bad}")
   list(GET parts 0 name)
   list(SUBLIST parts 1 -1 key_parts)
@@ -134,9 +136,10 @@ add_test(NAME app.render_missing_file_fails COMMAND spsph render ${CMAKE_CURRENT
 set_tests_properties(app.render_missing_file_fails PROPERTIES PASS_REGULAR_EXPRESSION "no such file" LABELS app)
 
 # Long-run safety (tests/faults/check_run_faults.sh): restarts bitwise equal to unbroken runs for
-# Standard SPH, inside SP2 and outside IIB (moving, with walls), SIGINT/SIGTERM, blow-up, busy and
+# Standard SPH, inside SP2 and outside IIB (moving, with walls), a two-phase soil + water case,
+# SIGINT/SIGTERM, blow-up, busy and
 # used output directories, a full disk, bad checkpoints.
-foreach(scenario restart_standard_sph restart_inside_sp2 restart_outside_iib sigint sigterm diverged busy_directory
+foreach(scenario restart_standard_sph restart_inside_sp2 restart_outside_iib restart_two_phase sigint sigterm diverged busy_directory
                  used_directory disk_full bad_checkpoint thread_counts)
   add_test(NAME app.faults.${scenario}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/faults/check_run_faults.sh $<TARGET_FILE:spsph>
@@ -169,3 +172,18 @@ add_test(NAME water.column_vs_martin_moyce
                  ${PROJECT_SOURCE_DIR}/cases/water_column_coarse.toml ${CMAKE_CURRENT_BINARY_DIR}/water_column_out
                  ${CMAKE_CURRENT_SOURCE_DIR}/water/check_water_column.py --dx 0.04)
 set_tests_properties(water.column_vs_martin_moyce PROPERTIES LABELS "regression;water" SKIP_RETURN_CODE 77 TIMEOUT 900)
+# Two-phase (soil + water, Chapter 8): the submerged elastic soil against Eqs. (8.57)-(8.58). The soil
+# by Stress-Particle SPH (outside IIB) at the thesis's dx = 0.2 m (p_w, and both profiles' slopes
+# within 3 %); by Standard SPH on the coarse CI version (p_w asserted, sigma'_yy reported: the
+# thesis finds it non-smooth, and it misses the slope by 4-7 %).
+add_test(NAME water.submerged_soil
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/water/run_case_check.sh $<TARGET_FILE:spsph>
+                 ${PROJECT_SOURCE_DIR}/cases/submerged_soil.toml ${CMAKE_CURRENT_BINARY_DIR}/submerged_soil_out
+                 ${CMAKE_CURRENT_SOURCE_DIR}/water/check_submerged_soil.py --dx 0.2)
+add_test(NAME water.submerged_soil_coarse_std
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/water/run_case_check.sh $<TARGET_FILE:spsph>
+                 ${PROJECT_SOURCE_DIR}/cases/submerged_soil_coarse_std.toml
+                 ${CMAKE_CURRENT_BINARY_DIR}/submerged_soil_coarse_std_out
+                 ${CMAKE_CURRENT_SOURCE_DIR}/water/check_submerged_soil.py --dx 0.5 --report-sigma-only)
+set_tests_properties(water.submerged_soil water.submerged_soil_coarse_std PROPERTIES LABELS "regression;water"
+                     SKIP_RETURN_CODE 77 TIMEOUT 1200)

@@ -64,16 +64,45 @@ io::CaseConfig load_case(const RunCommandOptions& options) {
   return parse_case_text(case_text_of(options));
 }
 
+/// The keys a restart may change with --set: what acts only from now on and keeps the state's
+/// meaning (the thesis settles the debris flow's reservoir once, then runs each variant from that
+/// state with or without drag). Particle sets, materials, methods, walls and the time step may not
+/// change: the stored state would mean something else.
+const std::vector<std::string>& keys_a_restart_may_change() {
+  static const std::vector<std::string> keys = {"time.end_time",
+                                                "time.output_interval",
+                                                "time.max_steps",
+                                                "output.checkpoint_interval",
+                                                "coupling.drag",
+                                                "coupling.terminal_velocity",
+                                                "coupling.particle_reynolds",
+                                                "coupling.min_water_fraction"};
+  return keys;
+}
+
+/// --set KEY=VALUE on a restart: KEY must be one of keys_a_restart_may_change.
+void check_restart_override(const std::string& text) {
+  const std::string key = text.substr(0, text.find('='));
+  for (const auto& k : keys_a_restart_may_change())
+    if (key == k) return;
+  std::string allowed;
+  for (const auto& k : keys_a_restart_may_change()) allowed += (allowed.empty() ? "" : ", ") + k;
+  throw io::CheckpointMismatch("--set " + key + ": a restart continues the stored state, so only settings that act " +
+                               "from now on may change (" + allowed + ")");
+}
+
 /// The case of a restart: the one stored in the checkpoint, or the one given, which must be the
-/// same text with the same overrides.
+/// same text with the same overrides. --set (without a case) adds overrides of the keys a restart
+/// may change; they are stored with the next checkpoint.
 std::pair<io::CaseConfig, CaseText> restart_case(const RunCommandOptions& options) {
   const io::CheckpointReader checkpoint(options.restart);
   const auto& info = checkpoint.info();
-  const CaseText stored{info.case_source, info.case_text, info.case_overrides};
-  if (options.case_path.empty() && !options.overrides.empty())
-    throw io::CheckpointMismatch(
-        "--set cannot change the case of a run being continued (--end-time and "
-        "--max-steps can run it longer)");
+  CaseText stored{info.case_source, info.case_text, info.case_overrides};
+  if (options.case_path.empty())
+    for (const auto& text : options.overrides) {
+      check_restart_override(text);
+      stored.overrides.push_back(text);
+    }
   if (!options.case_path.empty()) {
     const CaseText given = case_text_of(options);
     if (given.text != stored.text || given.overrides != stored.overrides)

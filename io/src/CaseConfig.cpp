@@ -11,5 +11,6 @@ const char* to_string(StressPointApproach a) { return name_of(kStressPointApproa
 const char* to_string(StressPointTransfer t) { return name_of(kStressPointTransferNames, t); }
 const char* to_string(StressPointCspm c) { return name_of(kStressPointCspmNames, c); }
 const char* to_string(StressPointMotionRule m) { return name_of(kStressPointMotionNames, m); }
+const char* to_string(DragLawChoice d) { return name_of(kDragLawNames, d); }
 
 }  // namespace spsph::io

@@ -69,7 +69,7 @@ void check_top_level(const CaseConfig& c, const Checker& check) {
 CaseConfig convert(Reader& r, const toml::table& root, const std::string& default_name) {
   Section top(r, root, "",
               {"name", "dim", "dx", "block", "material", "method", "stress_points", "time", "output", "gravity",
-               "initial_velocity", "boundary", "wall", "probe"});
+               "initial_velocity", "boundary", "wall", "probe", "phase", "coupling"});
   CaseConfig c;
   c.source = r.source();
   c.name = top.string("name").value_or(default_name);
@@ -128,8 +128,18 @@ CaseConfig parse(const std::string& toml_text, const std::string& source_name,
   std::vector<Override> applied;
   for (const auto& text : overrides) applied.push_back(apply_override(root, text, source_name));
 
+  const std::string name = default_case_name(source_name);
+  if (root.contains("phase"))
+    return parse_phases(root, source_name, applied, name, [&](Reader& reader, const toml::table& phase) {
+      const CaseConfig config = convert(reader, phase, name);
+      validate(config, [&](const std::string& key) { return reader.lookup(key); });
+      return config;
+    });
+  if (root.contains("coupling"))
+    throw CaseError(source_name, "coupling", line_of(root["coupling"].node()->source()),
+                    "a [coupling] needs [[phase]] tables (a soil phase and a water phase)");
   Reader reader(source_name, std::move(applied));
-  const CaseConfig config = convert(reader, root, default_case_name(source_name));
+  const CaseConfig config = convert(reader, root, name);
   validate(config, [&](const std::string& key) { return reader.lookup(key); });
   return config;
 }

@@ -9,6 +9,8 @@
 
 #include "TomlReader.hpp"
 
+#include <functional>
+
 #include <spsph/io/CaseConfig.hpp>
 
 #include <cstddef>
@@ -55,6 +57,11 @@ void check_output(const OutputConfig& o, const Checker& check);
 // CaseSectionsProbes.cpp: [[probe]].
 std::vector<ProbeConfig> read_probes(Section& top, int dim);
 void check_probes(const CaseConfig& c, const Checker& check);
+
+// CaseSectionsPhases.cpp: [[phase]] tables and [coupling]; each phase through convert_and_validate.
+CaseConfig parse_phases(const toml::table& root, const std::string& source, const std::vector<Override>& applied,
+                        const std::string& default_name,
+                        const std::function<CaseConfig(Reader&, const toml::table&)>& convert_and_validate);
 
 // CaseSize.cpp: coordinates the lattice resolves, particle counts, memory (after every section).
 void check_case_size(const CaseConfig& c, const Checker& check);

@@ -80,10 +80,6 @@ void check_water_method(const CaseConfig& c, const Checker& check) {
   if (!c.boundaries.empty())
     check.fail("boundary", "node boundary groups are not available for a wcsph phase; use [[wall]]");
   if (c.dim == 1) check.fail("method.name", "wcsph is implemented in 2D and 3D (walls in 2D)");
-  for (std::size_t w = 0; w < c.walls.size(); ++w)
-    if (c.walls[w].repulsive_force)
-      check.fail(index_key("wall", w) + ".repulsive_force",
-                 "water is held by the dummy nodes' pressure (Dalrymple & Knio); the repulsive force is for soil");
   for (std::size_t p = 0; p < c.probes.size(); ++p)
     if (c.probes[p].field == "eps_p")
       check.fail(index_key("probe", p) + ".field", "water has no plastic strain; use \"syy\" (-p_w) or \"uy\"");

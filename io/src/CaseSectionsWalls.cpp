@@ -1,4 +1,4 @@
-// Case-file section [[wall]]: rigid no-slip walls of dummy nodes (Section 4.4).
+// Case-file section [[wall]]: rigid no-slip (or free-slip) walls of dummy nodes (Section 4.4).
 
 #include "CaseSections.hpp"
 
@@ -12,7 +12,7 @@ std::vector<WallConfig> read_walls(Section& top, int dim) {
   const auto tables = top.tables("wall");
   for (std::size_t i = 0; i < tables.size(); ++i) {
     Section s(top.reader(), *tables[i], index_key("wall", i),
-              {"name", "points", "layers", "beta_max", "repulsive_force", "repulsive_sound_speed"});
+              {"name", "points", "layers", "beta_max", "repulsive_force", "repulsive_sound_speed", "slip"});
     WallConfig w;
     w.name = s.string("name").value_or("wall" + std::to_string(i));
     if (dim != 2) s.fail("points", "dummy-node walls are implemented in 2D only (dim = " + std::to_string(dim) + ")");
@@ -27,6 +27,11 @@ std::vector<WallConfig> read_walls(Section& top, int dim) {
     w.beta_max = s.number("beta_max", w.beta_max);
     w.repulsive_force = s.boolean("repulsive_force", w.repulsive_force);
     w.repulsive_sound_speed = s.number("repulsive_sound_speed", w.repulsive_sound_speed);
+    if (const auto slip = s.string("slip")) {
+      if (*slip != "no_slip" && *slip != "free_slip")
+        s.fail("slip", "expected one of no_slip, free_slip; got " + in_quotes(*slip));
+      w.free_slip = *slip == "free_slip";
+    }
     out.push_back(w);
   }
   return out;

@@ -33,6 +33,7 @@ DummyNodeSet<2, Kokkos::HostSpace> all_dummy_nodes(const io::CaseConfig& config,
     const auto& wc = config.walls[w];
     const auto wall = segments_of(config, w);
     parts.push_back(make_dummy_nodes(wall, config.dx, wc.layers, origin, config.material.density));
+    if (wc.free_slip) Kokkos::deep_copy(parts.back().slip, Real(1));
     total += parts.back().size();
     segments.insert(segments.end(), wall.begin(), wall.end());
     if (log) *log << "wall " << wc.name << ": " << parts.back().size() << " dummy nodes\n";
@@ -45,6 +46,7 @@ DummyNodeSet<2, Kokkos::HostSpace> all_dummy_nodes(const io::CaseConfig& config,
       all.mass(offset + k) = part.mass(k);
       all.density(offset + k) = part.density(k);
       all.wall_distance(offset + k) = part.wall_distance(k);
+      all.slip(offset + k) = part.slip(k);
     }
     offset += part.size();
   }
@@ -71,6 +73,9 @@ DummyNodeSet<2, Kokkos::HostSpace> merge_corner_dummies(const DummyNodeSet<2, Ko
     unique.density(q) = all.density(k);
     unique.wall_distance(q) = -signed_distance_to_walls(segments, all.position(k, 0), all.position(k, 1));
     if (!(unique.wall_distance(q) > 0)) unique.wall_distance(q) = all.wall_distance(k);
+    unique.slip(q) = all.slip(k);
+    const auto n = direction_to_walls(segments, unique.position(q, 0), unique.position(q, 1));
+    unique.normal(q, 0) = n[0], unique.normal(q, 1) = n[1];
   }
   return unique;
 }

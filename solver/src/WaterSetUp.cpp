@@ -1,7 +1,8 @@
 // A wcsph case (material.model = "water") -> a one-phase water simulation: the nodes of its
 // blocks, Tait's equation of state, the hydrostatic start, and the walls' dummy nodes.
 
-#include "CaseSetUp.hpp"
+#include "WaterSetUp.hpp"
+
 #include "MakeSimulation.hpp"
 #include "MaterialKernelDispatch.hpp"
 
@@ -27,8 +28,6 @@ bool hydrostatic_start(const io::CaseConfig& config) {
   if (config.method.initial_pressure_given) return config.method.initial_pressure == io::InitialPressure::Hydrostatic;
   return config.gravity.ramp_time == 0;  // under a ramp, gravity at t = 0 is zero
 }
-
-namespace {
 
 /// The hydrostatic start of the case's nodes: densities from the inverse equation of state under
 /// the free surface, which lies half a spacing above the highest node (against gravity), where its
@@ -61,11 +60,15 @@ HydrostaticStart<Dim> hydrostatic_state(const io::CaseConfig& config, NodeSet<Di
   return start;
 }
 
-}  // namespace
+template HydrostaticStart<1> hydrostatic_state<1>(const io::CaseConfig&, NodeSet<1, Kokkos::HostSpace>&,
+                                                  const TaitWater&);
+template HydrostaticStart<2> hydrostatic_state<2>(const io::CaseConfig&, NodeSet<2, Kokkos::HostSpace>&,
+                                                  const TaitWater&);
+template HydrostaticStart<3> hydrostatic_state<3>(const io::CaseConfig&, NodeSet<3, Kokkos::HostSpace>&,
+                                                  const TaitWater&);
 
 template <int Dim>
-SimulationPtr<Dim> make_water_simulation(const io::CaseConfig& config, std::ostream* log) {
-  auto set_up = set_up_nodes<Dim>(config, log);
+WaterSettings<Dim> water_settings(const io::CaseConfig& config, NodeSetUp<Dim>& set_up, std::ostream* log) {
   WaterSettings<Dim> settings;
   set_common_settings<Dim>(config, settings);
   settings.water = make_water(config.material);
@@ -75,6 +78,17 @@ SimulationPtr<Dim> make_water_simulation(const io::CaseConfig& config, std::ostr
   if (log && settings.hydrostatic.enabled)
     *log << "water: hydrostatic start below the free surface at height " << settings.hydrostatic.surface_height
          << " m\n";
+  return settings;
+}
+
+template WaterSettings<1> water_settings<1>(const io::CaseConfig&, NodeSetUp<1>&, std::ostream*);
+template WaterSettings<2> water_settings<2>(const io::CaseConfig&, NodeSetUp<2>&, std::ostream*);
+template WaterSettings<3> water_settings<3>(const io::CaseConfig&, NodeSetUp<3>&, std::ostream*);
+
+template <int Dim>
+SimulationPtr<Dim> make_water_simulation(const io::CaseConfig& config, std::ostream* log) {
+  auto set_up = set_up_nodes<Dim>(config, log);
+  const auto settings = water_settings<Dim>(config, set_up, log);
   return with_kernel<Dim>(config, [&](const auto& kernel) -> SimulationPtr<Dim> {
     using Kernel = std::decay_t<decltype(kernel)>;
     auto simulation = std::make_unique<WaterSolver<Dim, Kernel, Exec>>(set_up.nodes, kernel, settings);

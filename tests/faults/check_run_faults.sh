@@ -79,7 +79,7 @@ restart_case() {  # CASE STEPS
   diff <(digest_of whole) <(digest_of halves) > digest.diff || { head -40 digest.diff >&2; fail "$case: restarted run differs"; }
   cmp whole/output.xmf halves/output.xmf || fail "$case: the restarted run's XDMF index differs"
   echo "$1: run to $steps steps and run to $half + restart to $steps agree bitwise" \
-    "($(($(wc -l < whole/probes.csv) - 1)) probe rows, $(($(wc -l < whole/flow.csv) - 1)) flow rows)"
+    "($(($(wc -l < whole/probes.csv) - 1)) probe rows, $(($(cat whole/flow.csv 2>/dev/null | wc -l) - 1)) flow rows)"
 }
 
 wait_for_rows() {  # FILE ROWS: until the (partial) CSV has more than that many lines
@@ -120,6 +120,22 @@ case "$scenario" in
   restart_standard_sph) restart_case collapse_cohesive_coarse 300 ;;
   restart_inside_sp2) restart_case collapse_noncohesive_coarse_inside 300 ;;
   restart_outside_iib) restart_case collapse_cohesive_coarse_sp 300 ;;
+  restart_two_phase)
+    restart_case submerged_soil_coarse 300
+    # From the settled state, a variant with drag (what a restart may change) runs on; a material
+    # change is refused, naming the key.
+    "$spsph" run --restart halves/checkpoint.h5 --out with_drag --max-steps 320 --quiet --set coupling.drag=linear \
+      --set coupling.terminal_velocity=1 --set coupling.particle_reynolds=100
+    [ "$(status_of with_drag)" = completed ] || fail "restart with drag: status '$(status_of with_drag)'"
+    expect_rc 2 "$spsph" run --restart halves/checkpoint.h5 --out stiffer --max-steps 320 --quiet \
+      --set 'phase[0].material.young_modulus=2e8'
+    grep -q -- "--set phase\[0\].material.young_modulus: a restart continues" cmd.err || fail "material change: $(cat cmd.err)"
+    # A drag stiffer than RK4 can step is refused before anything runs
+    expect_rc 2 "$spsph" run --restart halves/checkpoint.h5 --out stiff --max-steps 320 --quiet \
+      --set coupling.drag=linear --set coupling.terminal_velocity=0.05 --set coupling.particle_reynolds=10
+    grep -q "coupling.drag: the linear drag relaxes the slip" cmd.err || fail "stiff drag: $(cat cmd.err)"
+    echo "restart with --set coupling.drag=linear ran on; a too stiff drag and --set phase[0].material.young_modulus refused"
+    ;;
   sigint) interrupted INT 130 ;;
   sigterm) interrupted TERM 143 ;;
   diverged)
@@ -180,7 +196,7 @@ case "$scenario" in
     grep -q "not of this case" cmd.err || fail "other case: $(cat cmd.err)"
     [ ! -e other ] || fail "a refused restart created its output directory"
     expect_rc 2 "$spsph" run --restart one/checkpoint.h5 --max-steps 8 --set method.damping=5 --quiet
-    grep -q -- "--set cannot change" cmd.err || fail "--set on a restart: $(cat cmd.err)"
+    grep -q -- "--set method.damping: a restart continues the stored state" cmd.err || fail "--set on a restart: $(cat cmd.err)"
     expect_rc 2 "$spsph" run --restart one/checkpoint.h5 --max-steps 4 --quiet
     grep -q "give a later --end-time" cmd.err || fail "nothing to do: $(cat cmd.err)"
     echo "refused: missing, not HDF5, not a checkpoint, another case, --set on a restart, nothing left to run"

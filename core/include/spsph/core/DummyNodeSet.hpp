@@ -3,7 +3,8 @@
 // spacing behind the wall, fixed in place. Their velocity and stress are not stored: both depend
 // on the interior particle A they interact with, u_B = (1 - beta) u_A + beta u_wall with
 // beta = min(beta_max, 1 + d_B / d_A) (Eqs. (4.61)-(4.63)) and sigma_B = sigma_A (4.64), so the
-// pair loops evaluate them per pair (kernels/DummyWallTerms.hpp).
+// pair loops evaluate them per pair (kernels/DummyWallTerms.hpp). On a free-slip wall only the
+// normal component is mirrored so: u_B = u_A - beta (u_A . n) n.
 
 #include <spsph/core/Types.hpp>
 
@@ -22,13 +23,19 @@ struct DummyNodeSet {
   ScalarField<MemorySpace> density;  // rho_0
   /// Distance d_B from the dummy node to the wall surface.
   ScalarField<MemorySpace> wall_distance;
+  /// Unit vector from the dummy node towards its nearest wall point (into the material), and 1 for
+  /// a free-slip wall (only the normal velocity is mirrored), 0 for no-slip (the default).
+  VectorField<Dim, MemorySpace> normal;
+  ScalarField<MemorySpace> slip;
 
   DummyNodeSet() = default;
   explicit DummyNodeSet(std::size_t n, const std::string& label = "dummy_nodes")
       : position(label + ".position", n),
         mass(label + ".mass", n),
         density(label + ".density", n),
-        wall_distance(label + ".wall_distance", n) {}
+        wall_distance(label + ".wall_distance", n),
+        normal(label + ".normal", n),
+        slip(label + ".slip", n) {}
 
   std::size_t size() const { return position.extent(0); }
 };

@@ -80,6 +80,20 @@ inline Real signed_distance_to_walls(const std::vector<WallSegment>& segments, R
   return behind ? -best : best;
 }
 
+/// Unit vector from (px, py) towards the nearest point of the walls (host).
+inline std::array<Real, 2> direction_to_walls(const std::vector<WallSegment>& segments, Real px, Real py) {
+  Real best = Real(1e300);
+  std::array<Real, 2> dir{0, 0};
+  for (const auto& s : segments) {
+    const Real tx = s.bx - s.ax, ty = s.by - s.ay, len2 = tx * tx + ty * ty;
+    Real t = len2 > 0 ? ((px - s.ax) * tx + (py - s.ay) * ty) / len2 : Real(0);
+    t = math::clamp(t, Real(0), Real(1));
+    const Real qx = s.ax + t * tx - px, qy = s.ay + t * ty - py, d = math::sqrt(qx * qx + qy * qy);
+    if (d < best && d > 0) best = d, dir = {qx / d, qy / d};
+  }
+  return dir;
+}
+
 /// Polylines -> segments; throws std::invalid_argument naming the wall on degenerate input.
 inline std::vector<WallSegment> wall_segments(const std::vector<std::vector<std::array<Real, 2>>>& polylines) {
   std::vector<WallSegment> out;

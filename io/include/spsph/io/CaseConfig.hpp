@@ -129,6 +129,9 @@ struct WallConfig {
   double beta_max = 1.5;                      // cap of beta in Eq. (4.63)
   bool repulsive_force = false;               // soft repulsive boundary particles, Eqs. (4.65)-(4.69)
   double repulsive_sound_speed = 0;           // c in Eq. (4.66) [m/s]; 0: the material's sqrt(E / rho)
+  /// Free slip: the dummies mirror only the normal velocity (a frictionless wall, e.g. the
+  /// oedometric side walls of the submerged-soil test); default no-slip as in the thesis.
+  bool free_slip = false;
 };
 
 /// Stress-points of Stress-Particle SPH (Section 4.8; `[stress_points]` in a case file).
@@ -191,6 +194,19 @@ struct OutputConfig {
   double checkpoint_interval = 0;  // [s] between checkpoints (checkpoint.h5); 0: none
 };
 
+/// How the soil and water phases of a two-phase case interact (`[coupling]`, thesis Chapter 8).
+enum class DragLawChoice { None, Quadratic, Linear };
+struct CouplingConfig {
+  std::string soil, water;             // phase names
+  double solid_fraction = 0;           // phi_s at t = 0 in the soil, [0, 1)
+  bool evolve_solid_fraction = false;  // Eq. (8.34); false: phi_s held fixed (as in the submerged test)
+  DragLawChoice drag = DragLawChoice::None;
+  double terminal_velocity = 0;      // U_t [m/s]
+  double particle_reynolds = 0;      // Re_p [-]
+  double min_water_fraction = 0.05;  // lower bound of phi_w in C_D
+  bool pore_pressure_cspm = false;   // CSPM-corrected pore-pressure gradient (not in the thesis)
+};
+
 struct CaseConfig {
   std::string name;    // case name (file stem unless `name` is given)
   std::string source;  // path of the case file, or "<built-in>"
@@ -207,6 +223,12 @@ struct CaseConfig {
   std::vector<BoundaryGroupConfig> boundaries;
   std::vector<WallConfig> walls;
   std::vector<ProbeConfig> probes;
+  /// A two-phase case ([[phase]] tables): every phase as a case of its own (the shared top-level
+  /// keys plus its blocks, material, method and stress-points), soil first; the fields above are
+  /// then those of phases[0]. Empty for a single-phase case.
+  std::vector<CaseConfig> phases;
+  std::vector<std::string> phase_names;
+  CouplingConfig coupling;
 };
 
 }  // namespace spsph::io

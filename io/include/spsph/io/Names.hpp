@@ -22,6 +22,12 @@ inline constexpr std::array<Named<MaterialModel>, 4> kMaterialModelNames{{
     {MaterialModel::Water, "water"},
 }};
 
+inline constexpr std::array<Named<DragLawChoice>, 3> kDragLawNames{{
+    {DragLawChoice::None, "none"},
+    {DragLawChoice::Quadratic, "quadratic"},
+    {DragLawChoice::Linear, "linear"},
+}};
+
 inline constexpr std::array<Named<InitialPressure>, 2> kInitialPressureNames{{
     {InitialPressure::Zero, "zero"},
     {InitialPressure::Hydrostatic, "hydrostatic"},
@@ -125,5 +131,6 @@ const char* to_string(StressPointApproach a);
 const char* to_string(StressPointTransfer t);
 const char* to_string(StressPointCspm c);
 const char* to_string(StressPointMotionRule m);
+const char* to_string(DragLawChoice d);
 
 }  // namespace spsph::io

@@ -6,6 +6,8 @@
 // (pairwise, so each pair sees its own mirror):
 //   u_B = (1 - beta) u_A + beta u_wall,  beta = min(beta_max, 1 + d_B / d_A)     Eqs. (4.61)-(4.63)
 //   sigma_B = sigma_A                                                           Eq. (4.64)
+// On a free-slip wall (wall.slip, not in the thesis) only the normal velocity is mirrored,
+// u_B = u_A - beta (u_A . n) n, and the stress is mirrored, sigma_B = R sigma_A R, R = I - 2 n n.
 // with d_A, d_B the distances of A and B to the wall and u_wall = 0 (walls are fixed). beta_max
 // caps the extrapolation for particles close to the wall; the thesis quotes 1.5-2 from the
 // literature, 1.5 is the default here.
@@ -47,7 +49,42 @@ struct DummyWallPairs {
   PairKernelCache<Dim, MemorySpace> pairs;        // x_iB, grad_i W_iB of `list`
   ScalarField<MemorySpace> target_wall_distance;  // d_A of every target
   ScalarField<MemorySpace> dummy_mass, dummy_density, dummy_wall_distance;
+  VectorField<Dim, MemorySpace> dummy_normal;  // unit, towards the material
+  ScalarField<MemorySpace> dummy_slip;         // 1: free-slip wall, 0: no-slip
   Real beta_max = 1.5;
+
+  /// u_A - u_B for target velocity u with dummy b and beta = 1 - keep: beta u (no-slip), or
+  /// beta (u . n) n (free slip, only the normal component mirrored).
+  KOKKOS_INLINE_FUNCTION void relative_velocity(int b, Real keep, const Real* u, Real (&out)[Dim]) const {
+    if (!free_slip(b)) {
+      for (int d = 0; d < Dim; ++d) out[d] = (1 - keep) * u[d];
+      return;
+    }
+    Real un = 0;
+    for (int d = 0; d < Dim; ++d) un += u[d] * dummy_normal(b, d);
+    for (int d = 0; d < Dim; ++d) out[d] = (1 - keep) * un * dummy_normal(b, d);
+  }
+  KOKKOS_INLINE_FUNCTION bool free_slip(int b) const { return dummy_slip(b) > 0; }
+  /// sigma_B: sigma_A (Eq. (4.64), no-slip), or its mirror image R sigma_A R, R = I - 2 n n, on a
+  /// free-slip wall, whose shear stress then changes sign across the wall: no shear traction.
+  KOKKOS_INLINE_FUNCTION void dummy_stress(int b, const Real (&si)[Dim][Dim], Real (&sb)[Dim][Dim]) const {
+    if (!free_slip(b)) {
+      for (int a = 0; a < Dim; ++a)
+        for (int c = 0; c < Dim; ++c) sb[a][c] = si[a][c];
+      return;
+    }
+    Real r[Dim][Dim], rs[Dim][Dim] = {};
+    for (int a = 0; a < Dim; ++a)
+      for (int c = 0; c < Dim; ++c) r[a][c] = (a == c ? 1 : 0) - 2 * dummy_normal(b, a) * dummy_normal(b, c);
+    for (int a = 0; a < Dim; ++a)
+      for (int c = 0; c < Dim; ++c)
+        for (int e = 0; e < Dim; ++e) rs[a][c] += r[a][e] * si[e][c];
+    for (int a = 0; a < Dim; ++a)
+      for (int c = 0; c < Dim; ++c) {
+        sb[a][c] = 0;
+        for (int e = 0; e < Dim; ++e) sb[a][c] += rs[a][e] * r[e][c];
+      }
+  }
 
   KOKKOS_INLINE_FUNCTION void node_terms(const MomentumParameters<Dim>& params, int i, const Real (&si)[Dim][Dim],
                                          Real rho_i, const Vec<Dim>& u_i, Real (&acc)[Dim],
@@ -97,6 +134,8 @@ void update_dummy_wall_pairs(const ExecSpace& exec, DummyWallPairs<2, MemorySpac
   walls.dummy_mass = dummies.mass;
   walls.dummy_density = dummies.density;
   walls.dummy_wall_distance = dummies.wall_distance;
+  walls.dummy_normal = dummies.normal;
+  walls.dummy_slip = dummies.slip;
   if (rebuild || walls.list.num_targets() != target_position.extent(0))
     update_neighbour_list(exec, walls.list, target_position, dummy_grid, radius, SelfPairs::Include);
   update_pair_kernel_cache(exec, walls.list, target_position, dummies.position, kernel, walls.pairs);
@@ -117,15 +156,18 @@ KOKKOS_INLINE_FUNCTION void accumulate_dummy_wall_pairs(const DummyWallPairs<Dim
     const int b = walls.list.neighbour(k);
     const Real keep = dummy_velocity_factor(d_a, walls.dummy_wall_distance(b), walls.beta_max);
     Vec<Dim> xij, dw, uib;
-    Real r2 = 0;
+    Real r2 = 0, rel[Dim];
+    walls.relative_velocity(b, keep, &u_i[0], rel);  // u_i - u_B
     for (int d = 0; d < Dim; ++d) {
       xij[d] = walls.pairs.xij(k, d);
       dw[d] = walls.pairs.grad_w(k, d);
       r2 += xij[d] * xij[d];
-      uib[d] = (1 - keep) * u_i[d];  // u_i - u_B
+      uib[d] = rel[d];
     }
     const Real rho_b = walls.dummy_density(b), m_b = walls.dummy_mass(b);
-    accumulate_momentum_pair<Dim>(params, si, si, rho_i, rho_b, m_b, uib, xij, r2, dw, dw, acc);
+    Real sb[Dim][Dim];
+    walls.dummy_stress(b, si, sb);
+    accumulate_momentum_pair<Dim>(params, si, sb, rho_i, rho_b, m_b, uib, xij, r2, dw, dw, acc);
     Vec<Dim> ubi;
     for (int d = 0; d < Dim; ++d) ubi[d] = -uib[d];
     const Real volume = m_b / rho_b;
@@ -143,8 +185,11 @@ KOKKOS_INLINE_FUNCTION void accumulate_dummy_velocity_gradient(const DummyWallPa
     const int b = walls.list.neighbour(k);
     const Real keep = dummy_velocity_factor(d_a, walls.dummy_wall_distance(b), walls.beta_max);
     const Real volume = walls.dummy_mass(b) / walls.dummy_density(b);
+    Real rel[Dim];
+    walls.relative_velocity(b, keep, u_j, rel);  // u_j - u_B
+    const bool slip = walls.free_slip(b);
     for (int a = 0; a < Dim; ++a) {
-      const Real du = volume * (keep - 1) * u_j[a];  // V_B (u_B - u_j)
+      const Real du = slip ? -volume * rel[a] : volume * (keep - 1) * u_j[a];  // V_B (u_B - u_j)
       for (int c = 0; c < Dim; ++c) grad[a][c] += du * walls.pairs.grad_w(k, c);
     }
   }

@@ -41,6 +41,8 @@ class DummyWalls {
     Kokkos::deep_copy(dummies_.mass, dummies.mass);
     Kokkos::deep_copy(dummies_.density, dummies.density);
     Kokkos::deep_copy(dummies_.wall_distance, dummies.wall_distance);
+    Kokkos::deep_copy(dummies_.normal, dummies.normal);
+    Kokkos::deep_copy(dummies_.slip, dummies.slip);
     if (dummies.size() > 0) grid_ = build_cell_grid(exec, dummies_.position, search_radius);
     radius_ = search_radius;
   }

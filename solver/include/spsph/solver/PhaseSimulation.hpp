@@ -9,9 +9,11 @@
 //   advance_stage(stage, t)         accumulate the rates, form the next state, apply constraints
 //   end_step(dt, step)              the once-per-step move (positions, lists) after step `step`
 //   attach_walls(walls)             the rigid walls, once, before the first step
-// and PhaseOutput for the driver. A coupling (none yet: the water phase of Chapter 8 brings pore
-// pressure, drag and volume fraction) provides add_rates(t, phases...), called after every phase's
-// rates and before the stage update, so it can add its terms to the rates of both phases.
+// and PhaseOutput for the driver. A coupling (SoilWaterCoupling.hpp: pore pressure, drag and
+// volume fraction of Chapter 8) provides add_rates(t, phases...), called after every phase's
+// rates and before the stage update, so it can add its terms to the rates of both phases, and may
+// provide prepare_rates(t, phases...) (before the phases' rates: fields they read, e.g. the water
+// fraction) and after_move(phases...) (after the once-per-step moves: its pair lists).
 
 #include <spsph/solver/DummyWalls.hpp>
 #include <spsph/solver/Rk4.hpp>
@@ -21,6 +23,7 @@
 #include <stdexcept>
 #include <string>
 #include <tuple>
+#include <type_traits>
 #include <utility>
 
 namespace spsph {
@@ -36,7 +39,9 @@ class PhaseSimulation<Dim, ExecSpace, std::tuple<Phases...>, std::tuple<Coupling
   static_assert(sizeof...(Phases) >= 1, "a simulation needs at least one phase");
 
   PhaseSimulation(Real dt, Phases... phases, Couplings... couplings)
-      : clock_(dt), phases_(std::move(phases)...), couplings_(std::move(couplings)...) {}
+      : clock_(dt), phases_(std::move(phases)...), couplings_(std::move(couplings)...) {
+    after_move();
+  }
 
   /// Rigid walls of dummy nodes (Section 4.4), shared by every phase; before the first step.
   void set_walls(const DummyWalls<Dim, memory_space>& walls) {
@@ -50,6 +55,7 @@ class PhaseSimulation<Dim, ExecSpace, std::tuple<Phases...>, std::tuple<Coupling
     for (int s = 0; s < 4; ++s) {
       const rk4::Stage stage(s, dt);
       const Real t = stage.rate_time(t0);
+      std::apply([&](auto&... c) { (prepare_coupling_rates(c, t), ...); }, couplings_);
       for_each_phase([&](auto& p) { p.evaluate_rates(t); });
       std::apply([&](auto&... c) { (add_coupling_rates(c, t), ...); }, couplings_);
       const Real t_state = stage.state_time(t0);
@@ -57,6 +63,7 @@ class PhaseSimulation<Dim, ExecSpace, std::tuple<Phases...>, std::tuple<Coupling
     }
     const long step = clock_.steps() + 1;
     for_each_phase([&](auto& p) { p.end_step(dt, step); });
+    after_move();
     clock_.advance();
     ExecSpace().fence();
   }
@@ -88,7 +95,10 @@ class PhaseSimulation<Dim, ExecSpace, std::tuple<Phases...>, std::tuple<Coupling
                                std::to_string(clock_.dt()) + " s)");
     std::size_t k = 0;
     for_each_phase([&](auto& p) { p.archive_state(archive, "phase" + std::to_string(k++) + "/"); });
-    if (archive.restoring()) clock_.restore(steps);
+    if (archive.restoring()) {
+      clock_.restore(steps);
+      after_move();
+    }
   }
 
   template <std::size_t P>
@@ -106,6 +116,33 @@ class PhaseSimulation<Dim, ExecSpace, std::tuple<Phases...>, std::tuple<Coupling
   template <class Coupling>
   void add_coupling_rates(Coupling& coupling, Real t) {
     std::apply([&](auto&... p) { coupling.add_rates(t, p...); }, phases_);
+  }
+
+  template <class Coupling, class = void>
+  struct has_prepare_rates : std::false_type {};
+  template <class Coupling>
+  struct has_prepare_rates<
+      Coupling, std::void_t<decltype(std::declval<Coupling&>().prepare_rates(Real(0), std::declval<Phases&>()...))>>
+      : std::true_type {};
+  template <class Coupling, class = void>
+  struct has_after_move : std::false_type {};
+  template <class Coupling>
+  struct has_after_move<Coupling,
+                        std::void_t<decltype(std::declval<Coupling&>().after_move(std::declval<Phases&>()...))>>
+      : std::true_type {};
+
+  template <class Coupling>
+  void prepare_coupling_rates(Coupling& coupling, Real t) {
+    if constexpr (has_prepare_rates<Coupling>::value)
+      std::apply([&](auto&... p) { coupling.prepare_rates(t, p...); }, phases_);
+  }
+  /// After positions changed (construction, every step, a restore): the couplings' pair data.
+  void after_move() {
+    std::apply([&](auto&... c) { (coupling_after_move(c), ...); }, couplings_);
+  }
+  template <class Coupling>
+  void coupling_after_move(Coupling& coupling) {
+    if constexpr (has_after_move<Coupling>::value) std::apply([&](auto&... p) { coupling.after_move(p...); }, phases_);
   }
 
   template <class F>

@@ -25,6 +25,7 @@
 #include <spsph/kernels/VelocityGradient.hpp>
 #include <spsph/solver/DummyWalls.hpp>
 #include <spsph/solver/PhaseOutput.hpp>
+#include <spsph/solver/PhaseStage.hpp>
 #include <spsph/solver/Rk4.hpp>
 #include <spsph/solver/SphSettings.hpp>
 #include <spsph/solver/StandardSphSettings.hpp>
@@ -161,6 +162,12 @@ class StandardSphPhase : public PhaseOutput<Dim, typename ExecSpace::memory_spac
         exec_, [&](bool force) { refresh_neighbours(force); }, nodes_.position);
     list_builds_ = builds;
     exec_.fence();
+  }
+
+  /// The nodes' stage state for a coupling (PhaseStage.hpp).
+  PhaseStage<Dim, memory_space> stage() const {
+    return {nodes_.position, velocity_.stage, nodes_.mass,
+            settings_.continuity_density ? density_rk_.stage : nodes_.density, velocity_.rate};
   }
 
   // ---- state ----

@@ -43,6 +43,7 @@
 #include <spsph/kernels/VelocityGradient.hpp>
 #include <spsph/solver/DummyWalls.hpp>
 #include <spsph/solver/PhaseOutput.hpp>
+#include <spsph/solver/PhaseStage.hpp>
 #include <spsph/solver/Rk4.hpp>
 #include <spsph/solver/SphSettings.hpp>
 #include <spsph/solver/StressParticleSettings.hpp>
@@ -101,6 +102,11 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
       throw std::invalid_argument("StressParticlePhase: dummy-node walls are not combined with CSPM");
     walls_ = walls;
     refresh_walls(true);
+  }
+
+  /// The nodes' stage state for a coupling (PhaseStage.hpp); the density is constant.
+  PhaseStage<Dim, memory_space> stage() const {
+    return {nodes_.position, velocity_.stage, nodes_.mass, nodes_.density, velocity_.rate};
   }
 
   // ---- the RK4 step, driven by PhaseSimulation ----

@@ -21,6 +21,7 @@
 #include <spsph/kernels/WaterRates.hpp>
 #include <spsph/solver/DummyWalls.hpp>
 #include <spsph/solver/PhaseOutput.hpp>
+#include <spsph/solver/PhaseStage.hpp>
 #include <spsph/solver/Rk4.hpp>
 #include <spsph/solver/SphSettings.hpp>
 #include <spsph/solver/VerletSkin.hpp>
@@ -112,7 +113,16 @@ class WaterPhase : public PhaseOutput<Dim, typename ExecSpace::memory_space> {
     Kokkos::deep_copy(dummy_density_state_, host);
     dummy_density_ = rk4::Field<Scalar>(dummy_density_state_, "water.rk4.dummy_density");
     wall_sources_.active = true;
-    wall_sources_.mass = dummies.mass;
+    // The dummies' volume V_B = m_B / rho_B of the walls' set-up, filled with water of rho_w0 (the
+    // walls may have been built for a soil phase of another density).
+    wall_sources_.mass = Scalar("water.dummy_mass", nd);
+    {
+      const auto mass = wall_sources_.mass, m = dummies.mass, rho = dummies.density;
+      const Real rho0 = settings_.water.reference_density;
+      Kokkos::parallel_for(
+          "spsph::water_dummy_mass", Kokkos::RangePolicy<ExecSpace>(exec_, 0, nd),
+          KOKKOS_LAMBDA(const int b) { mass(b) = m(b) / rho(b) * rho0; });
+    }
     wall_sources_.pressure = Scalar("water.dummy_pressure", nd);
     refresh_walls(true);
   }
@@ -166,6 +176,12 @@ class WaterPhase : public PhaseOutput<Dim, typename ExecSpace::memory_space> {
         exec_, [&](bool force) { refresh_neighbours(force); }, nodes_.position);
     list_builds_ = builds;
     exec_.fence();
+  }
+
+  /// The nodes' stage state for a coupling (PhaseStage.hpp); the density is the intrinsic rho_w,
+  /// and pressure() holds p_w of the stage once evaluate_rates ran.
+  PhaseStage<Dim, memory_space> stage() const {
+    return {nodes_.position, velocity_.stage, nodes_.mass, density_.stage, velocity_.rate};
   }
 
   // ---- state ----
