@@ -187,3 +187,8 @@ add_test(NAME water.submerged_soil_coarse_std
                  ${CMAKE_CURRENT_SOURCE_DIR}/water/check_submerged_soil.py --dx 0.5 --report-sigma-only)
 set_tests_properties(water.submerged_soil water.submerged_soil_coarse_std PROPERTIES LABELS "regression;water"
                      SKIP_RETURN_CODE 77 TIMEOUT 1200)
+# A removable wall (the debris flow's lock gate): water held behind it, released when it goes.
+add_test(NAME water.gate_holds_then_releases
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/water/check_gate.sh $<TARGET_FILE:spsph>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/water/water_column_gate.toml ${CMAKE_CURRENT_BINARY_DIR}/water_gate_out)
+set_tests_properties(water.gate_holds_then_releases PROPERTIES LABELS "regression;water" TIMEOUT 600)

@@ -85,8 +85,13 @@ void check_restart_override(const std::string& text) {
   const std::string key = text.substr(0, text.find('='));
   for (const auto& k : keys_a_restart_may_change())
     if (key == k) return;
+  const std::string gate = "].remove_at";  // wall[N].remove_at: when a gate opens
+  if (key.rfind("wall[", 0) == 0 && key.size() > gate.size() &&
+      key.compare(key.size() - gate.size(), gate.size(), gate) == 0)
+    return;
   std::string allowed;
   for (const auto& k : keys_a_restart_may_change()) allowed += (allowed.empty() ? "" : ", ") + k;
+  allowed += ", wall[N].remove_at";
   throw io::CheckpointMismatch("--set " + key + ": a restart continues the stored state, so only settings that act " +
                                "from now on may change (" + allowed + ")");
 }

@@ -11,8 +11,9 @@ std::vector<WallConfig> read_walls(Section& top, int dim) {
   std::vector<WallConfig> out;
   const auto tables = top.tables("wall");
   for (std::size_t i = 0; i < tables.size(); ++i) {
-    Section s(top.reader(), *tables[i], index_key("wall", i),
-              {"name", "points", "layers", "beta_max", "repulsive_force", "repulsive_sound_speed", "slip"});
+    Section s(
+        top.reader(), *tables[i], index_key("wall", i),
+        {"name", "points", "layers", "beta_max", "repulsive_force", "repulsive_sound_speed", "slip", "remove_at"});
     WallConfig w;
     w.name = s.string("name").value_or("wall" + std::to_string(i));
     if (dim != 2) s.fail("points", "dummy-node walls are implemented in 2D only (dim = " + std::to_string(dim) + ")");
@@ -31,6 +32,11 @@ std::vector<WallConfig> read_walls(Section& top, int dim) {
       if (*slip != "no_slip" && *slip != "free_slip")
         s.fail("slip", "expected one of no_slip, free_slip; got " + in_quotes(*slip));
       w.free_slip = *slip == "free_slip";
+    }
+    if (const auto t = s.number("remove_at")) {
+      if (!(*t > 0) || !std::isfinite(*t)) s.fail("remove_at", "must be a time > 0 [s], got " + fmt(*t));
+      if (w.repulsive_force) s.fail("remove_at", "a removable wall cannot have the repulsive force");
+      w.remove_at = *t;
     }
     out.push_back(w);
   }

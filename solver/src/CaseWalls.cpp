@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <ostream>
 #include <set>
 #include <stdexcept>
@@ -34,6 +35,7 @@ DummyNodeSet<2, Kokkos::HostSpace> all_dummy_nodes(const io::CaseConfig& config,
     const auto wall = segments_of(config, w);
     parts.push_back(make_dummy_nodes(wall, config.dx, wc.layers, origin, config.material.density));
     if (wc.free_slip) Kokkos::deep_copy(parts.back().slip, Real(1));
+    if (wc.remove_at > 0) Kokkos::deep_copy(parts.back().removal_time, Real(wc.remove_at));
     total += parts.back().size();
     segments.insert(segments.end(), wall.begin(), wall.end());
     if (log) *log << "wall " << wc.name << ": " << parts.back().size() << " dummy nodes\n";
@@ -47,6 +49,7 @@ DummyNodeSet<2, Kokkos::HostSpace> all_dummy_nodes(const io::CaseConfig& config,
       all.density(offset + k) = part.density(k);
       all.wall_distance(offset + k) = part.wall_distance(k);
       all.slip(offset + k) = part.slip(k);
+      all.removal_time(offset + k) = part.removal_time(k);
     }
     offset += part.size();
   }
@@ -54,16 +57,25 @@ DummyNodeSet<2, Kokkos::HostSpace> all_dummy_nodes(const io::CaseConfig& config,
 }
 
 /// Two walls meeting at a corner both fill its region: one dummy per lattice point, with d_B to
-/// the nearest of all walls.
+/// the nearest of all walls. A point that a removable wall (a gate) shares with a permanent one
+/// stays when the gate goes.
 DummyNodeSet<2, Kokkos::HostSpace> merge_corner_dummies(const DummyNodeSet<2, Kokkos::HostSpace>& all,
                                                         const std::vector<WallSegment>& segments,
                                                         const std::array<Real, 2>& origin, Real dx) {
   std::vector<std::size_t> keep;
-  std::set<std::pair<long long, long long>> seen;  // lattice points taken (a set: walls of 1e6 dummies)
+  std::map<std::pair<long long, long long>, std::size_t> seen;  // lattice point -> its slot in keep
+  std::vector<Real> removal;
   for (std::size_t k = 0; k < all.size(); ++k) {
     const auto key = std::make_pair(std::llround((all.position(k, 0) - origin[0]) / dx),
                                     std::llround((all.position(k, 1) - origin[1]) / dx));
-    if (seen.insert(key).second) keep.push_back(k);
+    const auto [at, fresh] = seen.emplace(key, keep.size());
+    if (fresh) {
+      keep.push_back(k);
+      removal.push_back(all.removal_time(k));
+    } else {
+      Real& r = removal[at->second];  // 0 (never) wins, else the later removal
+      r = (r == 0 || all.removal_time(k) == 0) ? Real(0) : std::max(r, all.removal_time(k));
+    }
   }
   DummyNodeSet<2, Kokkos::HostSpace> unique(keep.size());
   for (std::size_t q = 0; q < keep.size(); ++q) {
@@ -74,6 +86,7 @@ DummyNodeSet<2, Kokkos::HostSpace> merge_corner_dummies(const DummyNodeSet<2, Ko
     unique.wall_distance(q) = -signed_distance_to_walls(segments, all.position(k, 0), all.position(k, 1));
     if (!(unique.wall_distance(q) > 0)) unique.wall_distance(q) = all.wall_distance(k);
     unique.slip(q) = all.slip(k);
+    unique.removal_time(q) = removal[q];
     const auto n = direction_to_walls(segments, unique.position(q, 0), unique.position(q, 1));
     unique.normal(q, 0) = n[0], unique.normal(q, 1) = n[1];
   }

@@ -27,6 +27,8 @@ struct DummyNodeSet {
   /// a free-slip wall (only the normal velocity is mirrored), 0 for no-slip (the default).
   VectorField<Dim, MemorySpace> normal;
   ScalarField<MemorySpace> slip;
+  /// When the dummy's wall is removed [s] (DummyWalls::remove_due zeroes its mass then); 0: never.
+  ScalarField<MemorySpace> removal_time;
 
   DummyNodeSet() = default;
   explicit DummyNodeSet(std::size_t n, const std::string& label = "dummy_nodes")
@@ -35,7 +37,8 @@ struct DummyNodeSet {
         density(label + ".density", n),
         wall_distance(label + ".wall_distance", n),
         normal(label + ".normal", n),
-        slip(label + ".slip", n) {}
+        slip(label + ".slip", n),
+        removal_time(label + ".removal_time", n) {}
 
   std::size_t size() const { return position.extent(0); }
 };

@@ -132,6 +132,9 @@ struct WallConfig {
   /// Free slip: the dummies mirror only the normal velocity (a frictionless wall, e.g. the
   /// oedometric side walls of the submerged-soil test); default no-slip as in the thesis.
   bool free_slip = false;
+  /// Removed at this time [s] (a lock gate): its dummy nodes stop acting from the first step that
+  /// starts at or after it. 0: never.
+  double remove_at = 0;
 };
 
 /// Stress-points of Stress-Particle SPH (Section 4.8; `[stress_points]` in a case file).

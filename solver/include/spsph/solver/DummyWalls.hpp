@@ -11,6 +11,7 @@
 #include <spsph/kernels/FreeSurface.hpp>
 #include <spsph/kernels/RepulsiveWallForce.hpp>
 
+#include <algorithm>
 #include <stdexcept>
 #include <vector>
 
@@ -43,6 +44,11 @@ class DummyWalls {
     Kokkos::deep_copy(dummies_.wall_distance, dummies.wall_distance);
     Kokkos::deep_copy(dummies_.normal, dummies.normal);
     Kokkos::deep_copy(dummies_.slip, dummies.slip);
+    Kokkos::deep_copy(dummies_.removal_time, dummies.removal_time);
+    for (std::size_t b = 0; b < dummies.size(); ++b)
+      if (dummies.removal_time(b) > 0) pending_removals_.push_back(dummies.removal_time(b));
+    std::sort(pending_removals_.begin(), pending_removals_.end());
+    pending_removals_.erase(std::unique(pending_removals_.begin(), pending_removals_.end()), pending_removals_.end());
     if (dummies.size() > 0) grid_ = build_cell_grid(exec, dummies_.position, search_radius);
     radius_ = search_radius;
   }
@@ -96,6 +102,24 @@ class DummyWalls {
                                acceleration);
   }
 
+  /// Removes the walls due by time t (a lock gate, wall.remove_at): zeroes their dummies' masses,
+  /// which every pair sum weighs by (the phases share these Views). Returns whether any wall went.
+  /// Idempotent, and derived from t alone: a restored run calls it with its restored time.
+  template <class ExecSpace>
+  bool remove_due(const ExecSpace& exec, Real t) {
+    if (pending_removals_.empty() || pending_removals_.front() > t) return false;
+    const auto mass = dummies_.mass;
+    const auto removal = dummies_.removal_time;
+    Kokkos::parallel_for(
+        "spsph::remove_walls", Kokkos::RangePolicy<ExecSpace>(exec, 0, dummies_.size()), KOKKOS_LAMBDA(const int b) {
+          if (removal(b) > 0 && removal(b) <= t) mass(b) = 0;
+        });
+    exec.fence();
+    while (!pending_removals_.empty() && pending_removals_.front() <= t)
+      pending_removals_.erase(pending_removals_.begin());
+    return true;
+  }
+
   bool active() const { return dummies_.size() > 0; }
   const DummyNodeSet<Dim, MemorySpace>& dummies() const { return dummies_; }
   /// The dummies as neighbours of the targets of `pairs` (free-surface detection, shifting);
@@ -135,6 +159,7 @@ class DummyWalls {
   VectorField<Dim, MemorySpace> boundary_;  // repulsive boundary particles (empty: no force)
   CellGrid<Dim, MemorySpace> boundary_grid_;
   Real repulsion_c_ = 0, repulsion_dx_ = 0, repulsion_h_ = 0;
+  std::vector<Real> pending_removals_;  // removal times not reached yet, ascending (host)
 };
 
 }  // namespace spsph

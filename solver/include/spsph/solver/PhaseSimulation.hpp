@@ -51,6 +51,7 @@ class PhaseSimulation<Dim, ExecSpace, std::tuple<Phases...>, std::tuple<Coupling
 
   void step() override {
     const Real t0 = clock_.time(), dt = clock_.dt();
+    remove_walls_due(t0);
     for_each_phase([](auto& p) { p.begin_step(); });
     for (int s = 0; s < 4; ++s) {
       const rk4::Stage stage(s, dt);
@@ -97,6 +98,7 @@ class PhaseSimulation<Dim, ExecSpace, std::tuple<Phases...>, std::tuple<Coupling
     for_each_phase([&](auto& p) { p.archive_state(archive, "phase" + std::to_string(k++) + "/"); });
     if (archive.restoring()) {
       clock_.restore(steps);
+      remove_walls_due(clock_.time());
       after_move();
     }
   }
@@ -117,6 +119,19 @@ class PhaseSimulation<Dim, ExecSpace, std::tuple<Phases...>, std::tuple<Coupling
   void add_coupling_rates(Coupling& coupling, Real t) {
     std::apply([&](auto&... p) { coupling.add_rates(t, p...); }, phases_);
   }
+
+  /// Walls removed by time t (wall.remove_at): the dummies' masses are zeroed in the Views every
+  /// phase shares; a phase that derived data from them (the water's dummy masses) is told.
+  void remove_walls_due(Real t) {
+    if (!walls_.remove_due(ExecSpace(), t)) return;
+    for_each_phase([](auto& p) {
+      if constexpr (has_walls_changed<std::decay_t<decltype(p)>>::value) p.walls_changed();
+    });
+  }
+  template <class Phase, class = void>
+  struct has_walls_changed : std::false_type {};
+  template <class Phase>
+  struct has_walls_changed<Phase, std::void_t<decltype(std::declval<Phase&>().walls_changed())>> : std::true_type {};
 
   template <class Coupling, class = void>
   struct has_prepare_rates : std::false_type {};

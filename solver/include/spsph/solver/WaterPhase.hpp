@@ -113,18 +113,23 @@ class WaterPhase : public PhaseOutput<Dim, typename ExecSpace::memory_space> {
     Kokkos::deep_copy(dummy_density_state_, host);
     dummy_density_ = rk4::Field<Scalar>(dummy_density_state_, "water.rk4.dummy_density");
     wall_sources_.active = true;
-    // The dummies' volume V_B = m_B / rho_B of the walls' set-up, filled with water of rho_w0 (the
-    // walls may have been built for a soil phase of another density).
     wall_sources_.mass = Scalar("water.dummy_mass", nd);
-    {
-      const auto mass = wall_sources_.mass, m = dummies.mass, rho = dummies.density;
-      const Real rho0 = settings_.water.reference_density;
-      Kokkos::parallel_for(
-          "spsph::water_dummy_mass", Kokkos::RangePolicy<ExecSpace>(exec_, 0, nd),
-          KOKKOS_LAMBDA(const int b) { mass(b) = m(b) / rho(b) * rho0; });
-    }
+    walls_changed();
     wall_sources_.pressure = Scalar("water.dummy_pressure", nd);
     refresh_walls(true);
+  }
+
+  /// The dummies' volume V_B = m_B / rho_B of the walls' set-up, filled with water of rho_w0 (the
+  /// walls may have been built for a soil phase of another density); zero for removed walls.
+  void walls_changed() {
+    if (!wall_sources_.active) return;
+    const auto& dummies = walls_.dummies();
+    const auto mass = wall_sources_.mass, m = dummies.mass, rho = dummies.density;
+    const Real rho0 = settings_.water.reference_density;
+    Kokkos::parallel_for(
+        "spsph::water_dummy_mass", Kokkos::RangePolicy<ExecSpace>(exec_, 0, dummies.size()),
+        KOKKOS_LAMBDA(const int b) { mass(b) = m(b) / rho(b) * rho0; });
+    exec_.fence();
   }
 
   // ---- the RK4 step, driven by PhaseSimulation ----
