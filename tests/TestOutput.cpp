@@ -79,12 +79,12 @@ constexpr std::size_t kColumn = 3;
 
 std::vector<ParticleFrame> sample_frame(int frame) {
   const double s = 100.0 * frame;
-  ParticleFrame nodes{"nodes", 2, kNodes, {}};
+  ParticleFrame nodes{"nodes", 2, kNodes, {}, {}};
   nodes.fields = {{"position", 2, sample_values(kNodes * 2, s + 1)},
                   {"velocity", 2, sample_values(kNodes * 2, s + 2)},
                   {"stress", 4, sample_values(kNodes * 4, s + 3)},
                   {"pressure", 1, sample_values(kNodes, s + 4)}};
-  ParticleFrame column{"column", 1, kColumn, {}};
+  ParticleFrame column{"column", 1, kColumn, {}, {}};
   column.fields = {{"position", 1, sample_values(kColumn, s + 5)}, {"density", 1, sample_values(kColumn, s + 6)}};
   return {nodes, column};
 }
@@ -477,7 +477,7 @@ TEST_F(OutputTest, XdmfShowsStressAndVectorsInEachDimension) {
   std::vector<ParticleFrame> sets;
   for (int dim = 1; dim <= 3; ++dim) {
     const int stress = dim == 1 ? 3 : dim == 2 ? 4 : 6;
-    ParticleFrame set{"set" + std::to_string(dim) + "d", dim, n, {}};
+    ParticleFrame set{"set" + std::to_string(dim) + "d", dim, n, {}, {}};
     set.fields = {{"position", dim, sample_values(n * dim, 10.0 * dim)},
                   {"velocity", dim, sample_values(n * dim, 20.0 * dim), spsph::io::FieldKind::Vector},
                   {"stress", stress, sample_values(n * stress, 30.0 * dim), spsph::io::FieldKind::Components}};
@@ -522,8 +522,8 @@ TEST_F(OutputTest, XdmfLeavesOutEmptySetsButKeepsTheirName) {
   FrameWriter writer(dir_);
   for (int f = 0; f < 2; ++f) {
     const std::size_t late_count = f == 0 ? 0 : 2;
-    ParticleFrame late{"late", 2, late_count, {{"position", 2, sample_values(late_count * 2, f)}}};
-    ParticleFrame never{"never", 2, 0, {{"position", 2, {}}}};
+    ParticleFrame late{"late", 2, late_count, {{"position", 2, sample_values(late_count * 2, f)}}, {}};
+    ParticleFrame never{"never", 2, 0, {{"position", 2, {}}}, {}};
     std::vector<ParticleFrame> frame = sample_frame(f);
     frame.insert(frame.begin(), {late, never});
     writer.write_frame(kSteps[f], kTimes[f], frame);
@@ -543,7 +543,7 @@ TEST_F(OutputTest, XdmfLeavesOutEmptySetsButKeepsTheirName) {
 
 TEST_F(OutputTest, FieldKindOverridesTheXdmfPresentation) {
   FrameWriter writer(dir_);
-  ParticleFrame set{"sp", 2, 2, {}};
+  ParticleFrame set{"sp", 2, 2, {}, {}};
   set.fields = {{"position", 2, {0, 0, 1, 1}},
                 {"voigt", 3, {1, 2, 3, 4, 5, 6}, spsph::io::FieldKind::Components},
                 {"force", 3, {1, 2, 3, 4, 5, 6}}};

@@ -434,3 +434,27 @@ TEST_F(RenderTest, ConstantFieldAndStrayParticles) {
   const int row = (layout.bar_y0 + layout.bar_y1) / 2;
   EXPECT_LE(channel_distance(png.at(static_cast<int>(layout.bar_ticks[0].x), row), viridis(0.5)), 2);
 }
+
+// Categories (spsph render --field phase): fixed colours, the first category drawn on top, a
+// legend (swatches) in place of the colour bar.
+TEST_F(RenderTest, CategoriesGetFixedColoursTheFirstOnTopAndALegend) {
+  spsph::io::RenderInput in;
+  in.x = {1.0, 3.0, 3.0, 5.0};
+  in.y = {1.0, 1.0, 1.0, 2.0};
+  in.value = {0, 1, 0, 1};  // at (3, 1) a soil node over a water node
+  in.category_names = {"soil", "water"};
+  spsph::io::RenderLayout layout;
+  const DecodedPng png = render_and_read(in, four_particle_options(), layout);
+  const auto at = [&](double x, double y) {
+    return png.at(static_cast<int>(std::floor(layout.column(x))), static_cast<int>(std::floor(layout.row(y))));
+  };
+  const Rgb soil = spsph::io::category_colour(0), water = spsph::io::category_colour(1);
+  EXPECT_NE(soil, water);
+  EXPECT_EQ(at(1, 1), soil);
+  EXPECT_EQ(at(5, 2), water);
+  EXPECT_EQ(at(3, 1), soil) << "the first category lies on top";
+  EXPECT_TRUE(layout.bar_ticks.empty()) << "no colour bar";
+  // The legend's first swatch sits at the bar's left end, in the first category's colour.
+  const int row = (layout.bar_y0 + layout.bar_y1) / 2;
+  EXPECT_EQ(png.at(layout.bar_x0 + 3, row), soil);
+}

@@ -12,6 +12,7 @@
 #include <spsph/kernels/PairKernelCache.hpp>
 #include <spsph/kernels/SoilWaterCoupling.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -152,3 +153,59 @@ TYPED_TEST(PorePressureTest, GradientMatchesBruteForceAndPushesTheSoilUpAHydrost
 }
 
 }  // namespace
+
+// The pore-pressure CSPM keeps the corrections of full and truncated supports (gain <= 4: a corner
+// of the lattice, a quarter support) and replaces those of nearly isolated nodes by the identity.
+TYPED_TEST(PorePressureTest, CorrectionOfNearlyIsolatedNodesFallsBackToThePlainGradient) {
+  using MS = typename TestFixture::Memory;
+  typename TestFixture::Exec exec;
+  const Real dx = 0.1;
+  spsph::LatticeBlock<2> b;
+  b.count[0] = b.count[1] = 8;
+  b.spacing = dx;
+  b.density = 1000;
+  auto lattice = spsph::make_lattice_nodes<2, MS>(b);
+  // Three stray nodes far from the lattice: two neighbours each fill a sliver of the support.
+  const Real stray_x[3] = {2.0, 2.06, 2.02}, stray_y[3] = {2.0, 2.0, 2.03};
+  const std::size_t n = lattice.size() + 3;
+  spsph::NodeSet<2, MS> nodes(n);
+  {
+    auto x = Kokkos::create_mirror_view(nodes.position);
+    auto m = Kokkos::create_mirror_view(nodes.mass);
+    auto rho = Kokkos::create_mirror_view(nodes.density);
+    const auto xl = spsph::test::to_host(lattice.position);
+    for (std::size_t i = 0; i < n; ++i) {
+      const bool stray = i >= lattice.size();
+      x(i, 0) = stray ? stray_x[i - lattice.size()] : xl(i, 0);
+      x(i, 1) = stray ? stray_y[i - lattice.size()] : xl(i, 1);
+      m(i) = 1000 * dx * dx;
+      rho(i) = 1000;
+    }
+    Kokkos::deep_copy(nodes.position, x);
+    Kokkos::deep_copy(nodes.mass, m);
+    Kokkos::deep_copy(nodes.density, rho);
+  }
+  const spsph::CubicSplineKernel<2> kernel(1.2 * dx);
+  const auto list = spsph::find_neighbours(exec, nodes.position, nodes.position, kernel.support_radius());
+  spsph::TensorField<2, MS> cspm("cspm", n);
+  spsph::compute_cspm_correction(exec, list, nodes.position, nodes.position, nodes.mass, nodes.density, kernel, cspm);
+  // A copy: on a host backend to_host returns the View itself, which the limit then changes.
+  const auto device_before = spsph::test::to_host(cspm);
+  Kokkos::View<Real* [2][2], Kokkos::HostSpace> before("before", n);
+  Kokkos::deep_copy(before, device_before);
+  spsph::limit_cspm_correction(exec, cspm, Real(4));
+  const auto after = spsph::test::to_host(cspm);
+  for (std::size_t i = 0; i < n; ++i) {
+    Real gain = 0;
+    for (int r = 0; r < 2; ++r) gain = std::max(gain, std::abs(before(i, r, 0)) + std::abs(before(i, r, 1)));
+    if (i < lattice.size()) {
+      EXPECT_LE(gain, 4.0) << "lattice node " << i << ": a full or truncated support";
+      for (int r = 0; r < 2; ++r)
+        for (int c = 0; c < 2; ++c) EXPECT_EQ(after(i, r, c), before(i, r, c)) << "node " << i;
+    } else {
+      EXPECT_GT(gain, 4.0) << "stray node " << i;
+      for (int r = 0; r < 2; ++r)
+        for (int c = 0; c < 2; ++c) EXPECT_EQ(after(i, r, c), r == c ? 1.0 : 0.0) << "stray node " << i;
+    }
+  }
+}

@@ -74,6 +74,7 @@ const std::vector<std::string>& keys_a_restart_may_change() {
                                                 "time.max_steps",
                                                 "output.checkpoint_interval",
                                                 "coupling.drag",
+                                                "coupling.drag_start_time",
                                                 "coupling.terminal_velocity",
                                                 "coupling.particle_reynolds",
                                                 "coupling.min_water_fraction"};

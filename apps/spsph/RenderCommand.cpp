@@ -102,6 +102,18 @@ class H5Reader {
     return value;
   }
 
+  /// A string attribute, or `fallback` when the object has none.
+  std::string string_attribute(const std::string& object, const char* name, const std::string& fallback) const {
+    if (H5Aexists_by_name(file_.get(), object.c_str(), name, H5P_DEFAULT) <= 0) return fallback;
+    Handle a(H5Aopen_by_name(file_.get(), object.c_str(), name, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+    Handle type(a.valid() ? H5Aget_type(a.get()) : -1, H5Tclose);
+    if (!type.valid() || H5Tget_class(type.get()) != H5T_STRING || H5Tis_variable_str(type.get()) > 0) return fallback;
+    std::string value(H5Tget_size(type.get()), '\0');
+    if (H5Aread(a.get(), type.get(), value.data()) < 0) return fallback;
+    value.resize(value.find('\0') == std::string::npos ? value.size() : value.find('\0'));
+    return value;
+  }
+
   struct Dataset {
     std::size_t count = 0;
     int components = 1;
@@ -326,6 +338,56 @@ io::RenderOptions render_options(const RenderCommandOptions& o, const H5Reader& 
   return ro;
 }
 
+/// --field phase: the node sets of every phase (or, with --set stress_points, their stress-point
+/// sets) in one picture, each phase in its own colour, named by the set's "phase" attribute.
+int render_phases(const RenderCommandOptions& o, const H5Reader& file, const std::string& frame_name,
+                  std::ostream& out) {
+  const std::string frame = "/frames/" + frame_name;
+  const std::string suffix = o.set == "stress_points" ? "stress_points" : "nodes";
+  if (o.set != "nodes" && o.set != "stress_points")
+    throw RenderInputError("--field phase draws the phases' nodes or stress_points, not --set " + o.set);
+  if (o.component) throw RenderInputError("--component does not go with --field phase");
+  if (!o.range.empty()) throw RenderInputError("--range does not go with --field phase (its colours are fixed)");
+  io::RenderInput input;
+  std::vector<std::string> sets;
+  for (const auto& name : file.members(frame)) {
+    const bool phase_set =
+        name == suffix || (name.rfind("phase", 0) == 0 && name.size() > suffix.size() + 1 &&
+                           name.compare(name.size() - suffix.size() - 1, std::string::npos, "_" + suffix) == 0);
+    if (!phase_set || !file.exists(frame + "/" + name + "/position")) continue;
+    sets.push_back(name);
+  }
+  // "nodes" (phase 0) sorts after "phase1_nodes": put it first.
+  std::stable_sort(sets.begin(), sets.end(),
+                   [&](const std::string& a, const std::string& b) { return a == suffix && b != suffix; });
+  if (sets.empty()) throw RenderInputError("frame " + frame_name + " of '" + o.input + "' has no " + suffix + " set");
+  for (std::size_t k = 0; k < sets.size(); ++k) {
+    std::vector<double> x, y;
+    split_positions(file.read(frame + "/" + sets[k] + "/position"), x, y);
+    input.x.insert(input.x.end(), x.begin(), x.end());
+    input.y.insert(input.y.end(), y.begin(), y.end());
+    input.value.insert(input.value.end(), x.size(), static_cast<double>(k));
+    input.category_names.push_back(file.string_attribute(frame + "/" + sets[k], "phase", sets[k]));
+  }
+  if (file.exists(frame + "/dummy_nodes/position"))
+    split_positions(file.read(frame + "/dummy_nodes/position"), input.grey_x, input.grey_y);
+  RenderCommandOptions first = o;
+  first.set = sets.front();
+  const io::RenderOptions ro = render_options(first, file, file.double_attribute(frame, "time"), "phase", input);
+  io::RenderLayout layout;
+  const io::PngImage image = io::render_particles(input, ro, &layout);
+  const std::string output = o.output.empty() ? default_output(o, frame_name) : o.output;
+  io::write_png(output, image);
+  if (!o.quiet) {
+    out << "wrote " << output << " (" << image.width() << " x " << image.height() << " px): frame " << frame_name
+        << ", t = " << file.double_attribute(frame, "time") << " s, phases";
+    for (std::size_t k = 0; k < sets.size(); ++k) out << (k ? ", " : " ") << input.category_names[k];
+    out << " (" << input.x.size() << " particles), viewport x " << layout.viewport.xmin << ".." << layout.viewport.xmax
+        << " y " << layout.viewport.ymin << ".." << layout.viewport.ymax << "\n";
+  }
+  return 0;
+}
+
 int render(const RenderCommandOptions& o, std::ostream& out) {
   check_options(o);
 
@@ -339,6 +401,8 @@ int render(const RenderCommandOptions& o, std::ostream& out) {
   const std::string frame_name = pick_frame(file.members("/frames"), o.frame, o.input);
   const std::string frame = "/frames/" + frame_name;
   const double time = file.double_attribute(frame, "time");
+
+  if (o.field == "phase") return render_phases(o, file, frame_name, out);
 
   const std::string set = frame + "/" + o.set;
   if (o.set.empty() || o.set.find('/') != std::string::npos || !file.is_group(set))

@@ -88,7 +88,8 @@ int main(int argc, char* argv[]) {
   render->add_option("--frame", render_options.frame, "Frame number, 'first' or 'last' (default: last)");
   render->add_option("--set", render_options.set, "Particle set (default: nodes)");
   render->add_option("--field", render_options.field,
-                     "Dataset or alias: eps_p (default), sxx, syy, sxy, szz, ux, uy, speed, disp, disp_x, x, y, ...");
+                     "Dataset or alias: eps_p (default), sxx, syy, sxy, szz, ux, uy, speed, disp, disp_x, x, y, ...; "
+                     "phase: every phase's nodes, soil and water apart");
   render->add_option("--component", render_options.component, "Component K (0-based) of a multi-component dataset");
   render->add_option("--out", render_options.output,
                      "PNG file (default: <input stem>_<field>_<frame>.png beside the input)");

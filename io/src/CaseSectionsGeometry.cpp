@@ -67,7 +67,7 @@ void check_selector(const Selector& sel, const std::string& prefix, int dim, con
 // Blocks
 
 BlockConfig read_block(Reader& r, const toml::table& t, const std::string& prefix, int dim, std::size_t index) {
-  Section s(r, t, prefix, {"name", "origin", "count", "placement", "face_volume_fractions"});
+  Section s(r, t, prefix, {"name", "origin", "count", "placement", "face_volume_fractions", "top_surface"});
   BlockConfig b;
   b.name = s.string("name").value_or("block" + std::to_string(index));
   b.origin = s.required_vector("origin", dim);
@@ -76,6 +76,15 @@ BlockConfig read_block(Reader& r, const toml::table& t, const std::string& prefi
   b.count = *count;
   if (const auto p = s.choice("placement", kPlacementNames)) b.placement = *p;
   b.face_volume_fractions = s.boolean("face_volume_fractions", true);
+  if (const auto line = s.points("top_surface", dim, 2)) {
+    if (dim != 2) s.fail("top_surface", "is for 2D cases only (dim = " + std::to_string(dim) + ")");
+    if (line->size() != 2)
+      s.fail("top_surface", "expected two points [[x0, y0], [x1, y1]], got " + std::to_string(line->size()));
+    if (!((*line)[1][0] > (*line)[0][0]))
+      s.fail("top_surface", "the second point must lie to the right of the first (x1 > x0)");
+    b.has_top_surface = true;
+    b.top_surface = {(*line)[0], (*line)[1]};
+  }
   return b;
 }
 

@@ -9,6 +9,8 @@
 
 #include <spsph/io/Names.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <set>
 #include <string>
 #include <string_view>
@@ -24,7 +26,7 @@ CouplingConfig read_coupling(Reader& r, const toml::table& root, const std::vect
   if (!t) throw CaseError(r.source(), "coupling", 0, "a two-phase case needs a [coupling] table (soil, water)");
   Section s(r, *t, "coupling",
             {"soil", "water", "solid_fraction", "evolve_solid_fraction", "drag", "terminal_velocity",
-             "particle_reynolds", "min_water_fraction", "pore_pressure_cspm"});
+             "particle_reynolds", "min_water_fraction", "pore_pressure_cspm", "drag_start_time"});
   CouplingConfig c;
   c.soil = s.string("soil").value_or("");
   c.water = s.string("water").value_or("");
@@ -50,7 +52,9 @@ CouplingConfig read_coupling(Reader& r, const toml::table& root, const std::vect
   } else {
     s.forbid("terminal_velocity", "is a drag parameter, and coupling.drag is \"none\"");
     s.forbid("particle_reynolds", "is a drag parameter, and coupling.drag is \"none\"");
+    s.forbid("drag_start_time", "is a drag parameter, and coupling.drag is \"none\"");
   }
+  c.drag_start_time = s.number("drag_start_time", c.drag_start_time);
   c.min_water_fraction = s.number("min_water_fraction", c.min_water_fraction);
   c.pore_pressure_cspm = s.boolean("pore_pressure_cspm", c.pore_pressure_cspm);
   return c;
@@ -65,6 +69,8 @@ void check_coupling(const CaseConfig& c, const Checker& check) {
     check.positive("coupling.terminal_velocity", k.terminal_velocity);
     check.positive("coupling.particle_reynolds", k.particle_reynolds);
   }
+  if (!(k.drag_start_time >= 0 && std::isfinite(k.drag_start_time)))
+    check.fail("coupling.drag_start_time", "must be a finite time >= 0 s, got " + fmt(k.drag_start_time));
   if (!(k.min_water_fraction > 0 && k.min_water_fraction < 1))
     check.fail("coupling.min_water_fraction", "must be in (0, 1), got " + fmt(k.min_water_fraction));
 }
@@ -85,6 +91,20 @@ CaseConfig parse_phases(const toml::table& root, const std::string& source, cons
   CaseConfig out;
   std::vector<CaseConfig> phases;
   std::vector<std::string> names;
+  // [[probe]] tables sample the phase their `phase` key names (default: the first); each phase's
+  // sub-case gets its own, checked against its own particles.
+  std::vector<std::string> probe_phase;
+  const toml::array* probes = root["probe"].as_array();
+  if (probes)
+    for (std::size_t i = 0; i < probes->size(); ++i) {
+      const toml::table* t = probes->get(i)->as_table();
+      const toml::node* phase_key = t ? t->get("phase") : nullptr;
+      if (phase_key && !phase_key->is_string())
+        throw CaseError(source, index_key("probe", i) + ".phase", line_of(phase_key->source()),
+                        "expected a phase's name (a string)");
+      probe_phase.push_back(phase_key ? phase_key->as_string()->get() : std::string());
+    }
+  std::vector<std::pair<std::size_t, std::size_t>> probe_home(probe_phase.size());  // (phase, index in it)
   for (std::size_t k = 0; k < list->size(); ++k) {
     const toml::table& phase = *list->get(k)->as_table();
     Reader reader(source, applied);
@@ -100,7 +120,18 @@ CaseConfig parse_phases(const toml::table& root, const std::string& source, cons
     toml::table merged = root;
     merged.erase("phase");
     merged.erase("coupling");
-    if (k > 0) merged.erase("probe");  // probes sample the first phase
+    merged.erase("probe");
+    if (probes) {
+      toml::array own;
+      for (std::size_t i = 0; i < probes->size(); ++i) {
+        if (!(probe_phase[i] == *name || (k == 0 && probe_phase[i].empty()))) continue;
+        toml::table t = *probes->get(i)->as_table();
+        t.erase("phase");
+        probe_home[i] = {k, own.size()};
+        own.push_back(std::move(t));
+      }
+      if (!own.empty()) merged.insert("probe", std::move(own));
+    }
     for (auto&& [key, node] : phase)
       if (key.str() != "name") merged.insert_or_assign(key, node);
     phases.push_back(convert_and_validate(reader, merged));
@@ -109,8 +140,23 @@ CaseConfig parse_phases(const toml::table& root, const std::string& source, cons
     throw CaseError(
         source, "phase", list_line,
         "a two-phase case has two [[phase]] tables (soil, then water), got " + std::to_string(phases.size()));
+  for (std::size_t i = 0; i < probe_phase.size(); ++i)
+    if (!probe_phase[i].empty() && std::find(names.begin(), names.end(), probe_phase[i]) == names.end())
+      throw CaseError(source, index_key("probe", i) + ".phase",
+                      line_of(probes->get(i)->as_table()->get("phase")->source()),
+                      "names no [[phase]]: " + in_quotes(probe_phase[i]));
   Reader reader(source, applied);
   out = phases.front();
+  out.probes.clear();
+  for (std::size_t i = 0; i < probe_phase.size(); ++i) {
+    const auto [k, j] = probe_home[i];
+    out.probes.push_back(phases[k].probes[j]);
+    out.probes.back().phase = names[k];
+    for (std::size_t e = 0; e < i; ++e)
+      if (out.probes[e].name == out.probes[i].name)
+        throw CaseError(source, index_key("probe", i) + ".name", 0,
+                        "two probes are named " + in_quotes(out.probes[i].name) + " (CSV columns must differ)");
+  }
   out.coupling = read_coupling(reader, root, names);
   out.phases = phases;
   out.phase_names = names;

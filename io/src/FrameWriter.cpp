@@ -133,6 +133,7 @@ struct FrameWriter::Impl {
     std::string field_names;
     for (const FieldBlock& field : set.fields) field_names += field.name + "\n";
     write_string_attribute(group.get(), "fields", field_names, temp());
+    if (!set.phase.empty()) write_string_attribute(group.get(), "phase", set.phase, temp());
 
     SetIndex set_index;
     set_index.name = set.set;

@@ -271,13 +271,41 @@ void draw_discs(cairo_t* cr, const RenderInput& input, const RenderLayout& mappi
   set_colour(cr, render_grey);
   cairo_fill(cr);  // one path: overlapping grey discs merge
   const double span = range.hi - range.lo;
-  for (std::size_t i = 0; i < input.x.size(); ++i) {
-    if (!add_disc(input.x[i], input.y[i])) continue;
-    const double v = input.value[i];
-    set_colour(cr, std::isfinite(v) ? viridis(span > 0 ? (v - range.lo) / span : 0.5) : render_invalid);
-    cairo_fill(cr);
+  if (!input.category_names.empty()) {
+    // The last category first, so the first lies on top (the soil over the water it is soaked in).
+    for (std::size_t k = input.category_names.size(); k-- > 0;) {
+      for (std::size_t i = 0; i < input.x.size(); ++i)
+        if (input.value[i] == static_cast<double>(k)) add_disc(input.x[i], input.y[i]);
+      set_colour(cr, category_colour(k));
+      cairo_fill(cr);
+    }
+  } else {
+    for (std::size_t i = 0; i < input.x.size(); ++i) {
+      if (!add_disc(input.x[i], input.y[i])) continue;
+      const double v = input.value[i];
+      set_colour(cr, std::isfinite(v) ? viridis(span > 0 ? (v - range.lo) / span : 0.5) : render_invalid);
+      cairo_fill(cr);
+    }
   }
   cairo_restore(cr);
+}
+
+/// In the colour bar's place: a swatch and the name of each category, side by side.
+void draw_legend(cairo_t* cr, const Frame& f, const std::vector<std::string>& names) {
+  const Rect& bar = f.bar;
+  const double slot = static_cast<double>(bar.x1 - bar.x0) / static_cast<double>(names.size());
+  const double side = bar.y1 - bar.y0;
+  set_font(cr, f.label.size);
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const double x0 = bar.x0 + k * slot;
+    cairo_rectangle(cr, std::round(x0), bar.y0, side, side);
+    set_colour(cr, category_colour(k));
+    cairo_fill(cr);
+    outline(cr, {static_cast<int>(std::round(x0)), bar.y0, static_cast<int>(std::round(x0 + side)), bar.y1},
+            text_colour);
+    set_colour(cr, text_colour);
+    show_text(cr, names[k], x0 + side + 0.5 * f.gap, bar.y1 - 0.25 * side, 0);
+  }
 }
 
 /// The plot's frame, ticks pointing out, tick labels and the axis titles.
@@ -374,6 +402,11 @@ Rgb viridis(double t) {
   return {to_byte(a[0] + (b[0] - a[0]) * f), to_byte(a[1] + (b[1] - a[1]) * f), to_byte(a[2] + (b[2] - a[2]) * f)};
 }
 
+Rgb category_colour(std::size_t k) {
+  static constexpr Rgb colours[] = {{166, 118, 29}, {31, 120, 180}, {51, 160, 44}, {227, 26, 28}, {106, 61, 154}};
+  return colours[k % (sizeof(colours) / sizeof(colours[0]))];
+}
+
 Viewport automatic_viewport(const RenderInput& input, double diameter) {
   double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin, ymin = xmin, ymax = -xmin;
   auto include = [&](const std::vector<double>& xs, const std::vector<double>& ys) {
@@ -450,7 +483,10 @@ PngImage render_particles(const RenderInput& input, const RenderOptions& options
     set_font(cr, f.title.size);
     show_text(cr, format_time(*options.time), f.plot.x0, f.title_baseline, 0);
   }
-  mapping.bar_ticks = draw_colour_bar(cr, f, options.field_label, range);
+  if (input.category_names.empty())
+    mapping.bar_ticks = draw_colour_bar(cr, f, options.field_label, range);
+  else
+    draw_legend(cr, f, input.category_names);
   if (cairo_status(cr) != CAIRO_STATUS_SUCCESS)
     throw std::runtime_error(std::string("render: cairo failed: ") + cairo_status_to_string(cairo_status(cr)));
   if (layout != nullptr) *layout = mapping;

@@ -90,11 +90,16 @@ void check_case_supported(const io::CaseConfig& config) {
   if (config.method.method != io::Method::StressParticleSph ||
       config.stress_points.approach != io::StressPointApproach::Inside)
     return;
-  for (std::size_t b = 0; b < config.blocks.size(); ++b)
+  for (std::size_t b = 0; b < config.blocks.size(); ++b) {
+    if (config.blocks[b].has_top_surface)
+      throw CaseSetupError(config.source + ": block[" + std::to_string(b) +
+                           "].top_surface: the inside approach fills the block's whole lattice with stress-point "
+                           "quads; clip blocks only with the outside approach or Standard SPH");
     if (config.blocks[b].placement != io::Placement::NodeCentred)
       throw CaseSetupError(config.source + ": block[" + std::to_string(b) +
                            "].placement: the inside approach puts stress-points in the quads between nodes and needs "
                            "node_centred blocks");
+  }
 }
 
 }  // namespace spsph

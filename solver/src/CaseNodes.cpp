@@ -42,11 +42,43 @@ NodeSet<Dim, Kokkos::HostSpace> build_nodes(const io::CaseConfig& config) {
     blocks.push_back(block);
     total += block.size();
   }
-  NodeSet<Dim, Kokkos::HostSpace> nodes(total);
+  NodeSet<Dim, Kokkos::HostSpace> lattice(total);
   std::size_t offset = 0;
   for (const auto& block : blocks) {
-    fill_lattice_block(nodes, offset, block);
+    fill_lattice_block(lattice, offset, block);
     offset += block.size();
+  }
+  // Blocks with a top_surface keep the nodes on or below the line through its two points.
+  std::vector<std::size_t> kept;
+  kept.reserve(total);
+  offset = 0;
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    const auto& bc = config.blocks[b];
+    for (std::size_t k = 0; k < blocks[b].size(); ++k) {
+      const std::size_t i = offset + k;
+      bool keep = true;
+      if constexpr (Dim == 2) {
+        if (bc.has_top_surface) {
+          const auto& [p0, p1] = bc.top_surface;
+          const Real x = lattice.position(i, 0), y = lattice.position(i, 1);
+          const Real surface = p0[1] + (p1[1] - p0[1]) * (x - p0[0]) / (p1[0] - p0[0]);
+          keep = y <= surface + 1e-9 * config.dx;
+        }
+      }
+      if (keep) kept.push_back(i);
+    }
+    offset += blocks[b].size();
+  }
+  if (kept.empty()) throw CaseSetupError(config.source + ": block.top_surface: every node of the blocks lies above it");
+  total = kept.size();
+  NodeSet<Dim, Kokkos::HostSpace> nodes(total);
+  for (std::size_t j = 0; j < total; ++j) {
+    const std::size_t i = kept[j];
+    for (int d = 0; d < Dim; ++d) nodes.position(j, d) = lattice.position(i, d), nodes.velocity(j, d) = 0;
+    nodes.mass(j) = lattice.mass(i);
+    nodes.density(j) = lattice.density(i);
+    nodes.flags(j) = lattice.flags(i);
+    nodes.group(j) = lattice.group(i);
   }
   const Real tolerance = 1e-9 * config.dx;
   for (const auto& iv : config.initial_velocity)

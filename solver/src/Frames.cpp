@@ -36,7 +36,7 @@ io::ParticleFrame particle_frame(const std::string& set, const ParticleFieldView
 }  // namespace
 
 template <int Dim>
-std::vector<io::ParticleFrame> frames_of(Simulation<Dim, MS>& simulation) {
+std::vector<io::ParticleFrame> frames_of(Simulation<Dim, MS>& simulation, const std::vector<std::string>& phase_names) {
   std::vector<io::ParticleFrame> frames;
   for (std::size_t p = 0; p < simulation.phase_count(); ++p) {
     const auto& phase = simulation.phase_output(p);
@@ -44,6 +44,9 @@ std::vector<io::ParticleFrame> frames_of(Simulation<Dim, MS>& simulation) {
     frames.push_back(particle_frame<Dim>(prefix + "nodes", phase.node_fields()));
     const auto points = phase.stress_point_fields();
     if (points.size() > 0) frames.push_back(particle_frame<Dim>(prefix + "stress_points", points));
+    if (p < phase_names.size())
+      for (std::size_t f = frames.size() - (points.size() > 0 ? 2 : 1); f < frames.size(); ++f)
+        frames[f].phase = phase_names[p];
   }
   // The dummy nodes behind the walls (fixed; written with every frame so each frame is complete).
   if (simulation.walls().active()) {
@@ -60,8 +63,8 @@ std::vector<io::ParticleFrame> frames_of(Simulation<Dim, MS>& simulation) {
 }
 
 template <int Dim>
-double kinetic_energy(Simulation<Dim, MS>& simulation) {
-  const auto nodes = simulation.phase_output(0).node_fields();
+double kinetic_energy(Simulation<Dim, MS>& simulation, std::size_t phase) {
+  const auto nodes = simulation.phase_output(phase).node_fields();
   const auto velocity = nodes.velocity;
   const auto mass = nodes.mass;
   return deterministic_sum(
@@ -72,11 +75,11 @@ double kinetic_energy(Simulation<Dim, MS>& simulation) {
       });
 }
 
-template std::vector<io::ParticleFrame> frames_of<1>(Simulation<1, MS>&);
-template std::vector<io::ParticleFrame> frames_of<2>(Simulation<2, MS>&);
-template std::vector<io::ParticleFrame> frames_of<3>(Simulation<3, MS>&);
-template double kinetic_energy<1>(Simulation<1, MS>&);
-template double kinetic_energy<2>(Simulation<2, MS>&);
-template double kinetic_energy<3>(Simulation<3, MS>&);
+template std::vector<io::ParticleFrame> frames_of<1>(Simulation<1, MS>&, const std::vector<std::string>&);
+template std::vector<io::ParticleFrame> frames_of<2>(Simulation<2, MS>&, const std::vector<std::string>&);
+template std::vector<io::ParticleFrame> frames_of<3>(Simulation<3, MS>&, const std::vector<std::string>&);
+template double kinetic_energy<1>(Simulation<1, MS>&, std::size_t);
+template double kinetic_energy<2>(Simulation<2, MS>&, std::size_t);
+template double kinetic_energy<3>(Simulation<3, MS>&, std::size_t);
 
 }  // namespace spsph::setup

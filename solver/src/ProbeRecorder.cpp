@@ -99,36 +99,44 @@ std::vector<std::string> probe_names(const io::CaseConfig& config) {
 template <int Dim>
 ProbeRecorder<Dim>::ProbeRecorder(const io::CaseConfig& config, Simulation<Dim, MS>& simulation, std::ostream* log)
     : names_(probe_names(config)) {
-  // Node probes and stress-point probes are gathered separately, then merged in case-file order.
-  const auto& phase = simulation.phase_output(0);
-  const bool has_points = phase.stress_point_fields().size() > 0;
-  const auto node_x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), phase.node_fields().position);
-  const auto point_x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), phase.stress_point_fields().position);
-  std::vector<int> node_particle, node_code, point_particle, point_code;
+  // Probes are gathered per phase and set (nodes, stress-points), then merged in case-file order.
   for (std::size_t p = 0; p < config.probes.size(); ++p) {
     const auto& probe = config.probes[p];
+    std::size_t phase_index = 0;
+    for (std::size_t k = 0; k < config.phase_names.size(); ++k)
+      if (config.phase_names[k] == probe.phase) phase_index = k;
+    const auto& phase = simulation.phase_output(phase_index);
+    const bool has_points = phase.stress_point_fields().size() > 0;
     const bool on_points = probe.set == "stress_points";
-    // The case reader has checked the field against the dimension and the set (CaseSectionsProbes.cpp).
+    // The case reader has checked the field against the dimension, the set and the phase.
     const int code = probe_code<Dim>(probe.field);
     if (code < 0 || (on_points && code >= ProbeDisplacement))
       throw std::logic_error("probe '" + probe.name + "': field '" + probe.field + "' passed the case checks");
-    const auto [best, distance] =
-        on_points ? nearest_particle<Dim>(point_x, probe.point) : nearest_particle<Dim>(node_x, probe.point);
+    const auto x = Kokkos::create_mirror_view_and_copy(
+        Kokkos::HostSpace(), on_points ? phase.stress_point_fields().position : phase.node_fields().position);
+    const auto [best, distance] = nearest_particle<Dim>(x, probe.point);
     if (best < 0) throw CaseSetupError("probe '" + probe.name + "': the " + probe.set + " set is empty");
-    (on_points ? points_ : nodes_).slot.push_back(p);
-    (on_points ? point_particle : node_particle).push_back(best);
-    (on_points ? point_code : node_code).push_back(code);
-    if (!on_points && has_points && code >= ProbeStress && code < ProbePosition) needs_interpolation_ = true;
+    auto group = std::find_if(groups_.begin(), groups_.end(),
+                              [&](const Group& g) { return g.phase == phase_index && g.on_points == on_points; });
+    if (group == groups_.end()) {
+      groups_.push_back({});
+      group = groups_.end() - 1;
+      group->phase = phase_index, group->on_points = on_points;
+    }
+    group->slot.push_back(p);
+    group->host_particle.push_back(best);
+    group->host_code.push_back(code);
+    if (!on_points && has_points && code >= ProbeStress && code < ProbePosition) group->needs_interpolation = true;
     if (log)
-      *log << "probe " << probe.name << ": " << probe.field << " at " << (on_points ? "stress-point " : "node ") << best
-           << " (" << distance << " m from the requested point)\n";
+      *log << "probe " << probe.name << ": " << probe.field << " at "
+           << (config.phase_names.empty() ? "" : config.phase_names[phase_index] + " ")
+           << (on_points ? "stress-point " : "node ") << best << " (" << distance << " m from the requested point)\n";
   }
-  nodes_.particle = to_device(node_particle, "probes.node_particle");
-  nodes_.code = to_device(node_code, "probes.node_code");
-  points_.particle = to_device(point_particle, "probes.point_particle");
-  points_.code = to_device(point_code, "probes.point_code");
-  nodes_.values = Kokkos::View<double*, MS>("probes.node_values", nodes_.slot.size());
-  points_.values = Kokkos::View<double*, MS>("probes.point_values", points_.slot.size());
+  for (auto& g : groups_) {
+    g.particle = to_device(g.host_particle, "probes.particle");
+    g.code = to_device(g.host_code, "probes.code");
+    g.values = Kokkos::View<double*, MS>("probes.values", g.slot.size());
+  }
   const std::size_t np = names_.size();
   row_.assign(np, 0.0);
   min_.assign(np, std::numeric_limits<double>::infinity());
@@ -162,19 +170,15 @@ void ProbeRecorder<Dim>::archive_state(io::StateArchive& archive) {
 template <int Dim>
 void ProbeRecorder<Dim>::record(Simulation<Dim, MS>& simulation) {
   if (names_.empty()) return;
-  auto& phase = simulation.phase_output(0);
-  if (needs_interpolation_) phase.refresh_for_output();
-  auto gather = [](const Group& g, const ParticleFieldViews<Dim, MS>& f) {
-    if (g.slot.empty()) return;
+  for (const Group& g : groups_) {
+    auto& phase = simulation.phase_output(g.phase);
+    if (g.needs_interpolation) phase.refresh_for_output();
+    const auto f = g.on_points ? phase.stress_point_fields() : phase.node_fields();
     // Stress-points have no displacement (their probes refuse it): their positions stand in.
     const auto& displacement = f.displacement.extent(0) > 0 ? f.displacement : f.position;
     gather_probes<Dim>(g.particle, g.code, f.velocity, f.position, displacement, f.stress, f.plastic_strain, g.values);
-  };
-  gather(nodes_, phase.node_fields());
-  gather(points_, phase.stress_point_fields());
-  for (const Group* g : {&nodes_, &points_}) {
-    const auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), g->values);
-    for (std::size_t k = 0; k < g->slot.size(); ++k) row_[g->slot[k]] = h(k);
+    const auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), g.values);
+    for (std::size_t k = 0; k < g.slot.size(); ++k) row_[g.slot[k]] = h(k);
   }
   const double time = simulation.time();
   writer_->write(time, row_);

@@ -39,10 +39,17 @@ void log_start(std::ostream* log, const io::CaseConfig& config, Simulation<Dim, 
   const auto& phase = simulation.phase_output(0);
   const std::size_t points = phase.stress_point_fields().size();
   const double dt = simulation.dt(), end_time = options.end_time.value_or(config.time.end_time);
-  *log << "case " << config.name << ": " << phase.node_fields().size() << " nodes, " << Dim << "D, "
-       << io::to_string(config.material.model) << ", " << method_description(config)
-       << (points > 0 ? " (" + std::to_string(points) + " stress-points)" : "") << ", dt = " << dt << " s, "
-       << total_steps << " steps to t = " << std::min(end_time, total_steps * dt)
+  std::string nodes = std::to_string(phase.node_fields().size()) + " nodes";
+  if (simulation.phase_count() > 1 && config.phase_names.size() == simulation.phase_count()) {
+    nodes.clear();
+    for (std::size_t p = 0; p < simulation.phase_count(); ++p)
+      nodes += (p ? " + " : "") + std::to_string(simulation.phase_output(p).node_fields().size()) + " " +
+               config.phase_names[p];
+    nodes += " nodes";
+  }
+  *log << "case " << config.name << ": " << nodes << ", " << Dim << "D, " << io::to_string(config.material.model)
+       << ", " << method_description(config) << (points > 0 ? " (" + std::to_string(points) + " stress-points)" : "")
+       << ", dt = " << dt << " s, " << total_steps << " steps to t = " << std::min(end_time, total_steps * dt)
        << (total_steps < steps_to_end ? " s (--max-steps)" : " s") << ", on " << parallel_description() << "\n";
 }
 
@@ -81,7 +88,7 @@ struct LoopState {
 template <int Dim>
 RunResult finish_run(const io::CaseConfig& config, const RunOptions& options, Simulation<Dim, MS>& simulation,
                      double wall, long steps_timed, const ProbeRecorder<Dim>& probes,
-                     const std::optional<FlowTracker>& flow, RunResult result) {
+                     const std::deque<FlowTracker>& flows, RunResult result) {
   result.output_directory = options.output_directory;
   result.summary = run_summary<Dim>(config, simulation, wall, steps_timed);
   result.summary.extra_strings.push_back({"status", to_string(result.status)});
@@ -90,7 +97,7 @@ RunResult finish_run(const io::CaseConfig& config, const RunOptions& options, Si
     result.summary.extra_strings.push_back({"signal", result.signal == SIGTERM ? "SIGTERM" : "SIGINT"});
   if (std::filesystem::exists(options.output_directory / "checkpoint.h5"))
     result.summary.extra_strings.push_back({"checkpoint", "checkpoint.h5"});
-  if (flow) flow->add_to(result.summary);
+  for (const auto& flow : flows) flow.add_to(result.summary);
   probes.add_to(result.summary, config);
   io::write_summary_json(options.output_directory / "summary.json", result.summary);
   if (options.log && result.status == RunStatus::Completed)
@@ -118,8 +125,7 @@ RunResult run(const io::CaseConfig& config, const RunOptions& options) {
   long steps_to_end = 0;
   const long total_steps = steps_to_run(config, options, simulation->dt(), steps_to_end);
   const double dt = simulation->dt();
-  std::optional<FlowTracker> flow;
-  if (Dim == 2 && config.method.update_positions) flow.emplace(config.dx);
+  std::deque<FlowTracker> flows = flow_trackers(config, Dim);
   LoopState loop(config.time.output_interval, options.checkpoint_interval.value_or(config.output.checkpoint_interval));
 
   // A restart restores everything before the output directory is touched: a checkpoint that does
@@ -131,7 +137,7 @@ RunResult run(const io::CaseConfig& config, const RunOptions& options) {
       throw io::CheckpointMismatch("the checkpoint is of a " + std::to_string(checkpoint.info().dim) + "D run");
     simulation->archive_state(checkpoint);
     probes.archive_state(checkpoint);
-    if (flow) flow->archive_state(checkpoint);
+    for (auto& flow : flows) flow.archive_state(checkpoint);
     loop.archive_state(checkpoint, simulation->time(), dt);
     if (simulation->steps() >= total_steps)
       throw CaseSetupError("--restart: the checkpoint is at step " + std::to_string(simulation->steps()) +
@@ -148,15 +154,18 @@ RunResult run(const io::CaseConfig& config, const RunOptions& options) {
   io::FrameWriter frames = continued ? io::continue_frames(dir, "output", *continued / "output.h5", loop.frames)
                                      : io::FrameWriter(dir, "output");
   probes.open(dir, continued);
-  if (flow) flow->open(dir, continued);
+  for (auto& flow : flows) flow.open(dir, continued);
 
   auto write_frame = [&]() {
     for (std::size_t p = 0; p < simulation->phase_count(); ++p) simulation->phase_output(p).refresh_for_output();
-    frames.write_frame(simulation->steps(), simulation->time(), frames_of<Dim>(*simulation));
-    if (flow) flow->record_frame(simulation->time(), flatten(simulation->phase_output(0).node_fields().position));
+    frames.write_frame(simulation->steps(), simulation->time(), frames_of<Dim>(*simulation, config.phase_names));
+    for (auto& flow : flows) {
+      const auto nodes = simulation->phase_output(flow.phase()).node_fields();
+      flow.record_frame(simulation->time(), flatten(nodes.position), flatten(nodes.velocity));
+    }
   };
   auto track_energy = [&]() {
-    if (flow) flow->track_energy(simulation->time(), kinetic_energy<Dim>(*simulation));
+    for (auto& flow : flows) flow.track_energy(simulation->time(), kinetic_energy<Dim>(*simulation, flow.phase()));
   };
   auto write_checkpoint = [&]() {
     io::CheckpointInfo info;
@@ -168,7 +177,7 @@ RunResult run(const io::CaseConfig& config, const RunOptions& options) {
     loop.frames = frames.frames();
     simulation->archive_state(checkpoint);
     probes.archive_state(checkpoint);
-    if (flow) flow->archive_state(checkpoint);
+    for (auto& flow : flows) flow.archive_state(checkpoint);
     loop.archive_state(checkpoint, simulation->time(), dt);
     checkpoint.commit();
     loop.last_checkpoint_step = simulation->steps();
@@ -226,9 +235,9 @@ RunResult run(const io::CaseConfig& config, const RunOptions& options) {
     if (loop.last_frame_step != simulation->steps()) write_frame();
   }
   probes.close();
-  if (flow) flow->close();
+  for (auto& flow : flows) flow.close();
   frames.close();
-  return finish_run(config, options, *simulation, wall, simulation->steps() - first_step, probes, flow,
+  return finish_run(config, options, *simulation, wall, simulation->steps() - first_step, probes, flows,
                     std::move(result));
 }
 

@@ -15,7 +15,9 @@
 
 #include <signal.h>
 
+#include <array>
 #include <chrono>
+#include <deque>
 #include <filesystem>
 #include <iosfwd>
 #include <limits>
@@ -28,12 +30,13 @@ namespace spsph::setup {
 /// Every particle set of the simulation as output frames: per phase its nodes (and stress-points),
 /// then the walls' dummy nodes. The first phase's sets are `nodes` and `stress_points`.
 template <int Dim>
-std::vector<io::ParticleFrame> frames_of(Simulation<Dim, MS>& simulation);
+std::vector<io::ParticleFrame> frames_of(Simulation<Dim, MS>& simulation,
+                                         const std::vector<std::string>& phase_names = {});
 
 /// The kinetic energy of the first phase's nodes, sum of m u^2 / 2 [J], the same to the last bit
 /// for any thread count (kernels/DeterministicSum.hpp).
 template <int Dim>
-double kinetic_energy(Simulation<Dim, MS>& simulation);
+double kinetic_energy(Simulation<Dim, MS>& simulation, std::size_t phase = 0);
 
 /// A state that has blown up: the first particle (lowest index, first phase first) whose
 /// velocity is not finite or above its phase's sound speed, or whose stress is not finite.
@@ -106,13 +109,16 @@ class ProbeRecorder {
   void add_to(io::RunSummary& summary, const io::CaseConfig& config) const;
 
  private:
-  struct Group {                    // the probes of one particle set, gathered together on the device
-    std::vector<std::size_t> slot;  // column of each in the CSV row
+  struct Group {  // the probes of one particle set of one phase, gathered together on the device
+    std::size_t phase = 0;
+    bool on_points = false;            // the phase's stress-points, else its nodes
+    bool needs_interpolation = false;  // a node stress / eps_p probe in Stress-Particle SPH
+    std::vector<std::size_t> slot;     // column of each in the CSV row
+    std::vector<int> host_particle, host_code;
     IndexField<MS> particle, code;
     Kokkos::View<double*, MS> values;
   };
-  Group nodes_, points_;
-  bool needs_interpolation_ = false;  // a node stress / eps_p probe in Stress-Particle SPH
+  std::vector<Group> groups_;
   std::vector<std::string> names_;
   std::optional<io::ProbeWriter> writer_;
   std::size_t rows_ = 0;  // restored from a checkpoint: rows to keep
@@ -124,7 +130,12 @@ class ProbeRecorder {
 /// core/FlowMetrics.hpp: run-out, stop time (kinetic energy below 1e-3 of its peak), fracture count.
 class FlowTracker {
  public:
-  explicit FlowTracker(double dx);
+  /// The metrics of the phase numbered `phase`: in `stem`.csv and free_surface`suffix`.csv, checkpointed
+  /// under `stem`/, and in the summary with `prefix` (empty for a single phase). With a window, flow.csv
+  /// also holds the flow height, node count and peak u_x of the nodes in it, and the peak u_x of all.
+  FlowTracker(double dx, std::size_t phase, std::string stem, std::string prefix,
+              std::optional<std::array<double, 2>> window);
+  std::size_t phase() const { return phase_; }
   /// Starts flow.csv and free_surface.csv in `directory`, or continues those of `continued` (a
   /// restart: the checkpoint's directory) with the rows up to the checkpoint.
   void open(const std::filesystem::path& directory, const std::optional<std::filesystem::path>& continued);
@@ -132,21 +143,29 @@ class FlowTracker {
   void archive_state(io::StateArchive& archive);
   /// Every step: the kinetic energy's peak and the stop time.
   void track_energy(double time, double kinetic);
-  /// Every frame: positions as x0, y0, x1, y1, ...
-  void record_frame(double time, const std::vector<double>& xy);
+  /// Every frame: positions and velocities as x0, y0, x1, y1, ...
+  void record_frame(double time, const std::vector<double>& xy, const std::vector<double>& uv);
   void close();
   void add_to(io::RunSummary& summary) const;
 
  private:
   static constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   double dx_;
+  std::size_t phase_;
+  std::string stem_, prefix_;
+  std::optional<std::array<double, 2>> window_;
   std::optional<io::ProbeWriter> flow_, surface_;
   std::size_t flow_rows_ = 0, surface_rows_ = 0;  // restored from a checkpoint: rows to keep
   FreeSurfaceProfile profile_;
   double kinetic_ = 0, peak_ = 0, peak_time_ = nan, stop_time_ = nan;
   double front_ = nan, initial_front_ = nan, fracture_time_ = nan, clumping_time_ = nan;
   long gaps_ = 0, max_gaps_ = 0, clumped_ = 0, max_clumped_ = 0;
+  double peak_velocity_x_ = nan, peak_velocity_x_time_ = nan, window_arrival_ = nan;
 };
+
+/// The flow trackers of a 2D case: one per phase whose nodes move (flow.csv for a single phase,
+/// flow_<phase>.csv for each phase of a multi-phase case); none in 1D and 3D.
+std::deque<FlowTracker> flow_trackers(const io::CaseConfig& config, int dim);
 
 /// The progress line: on a terminal a line refreshed every 0.5 s; into a log (batch jobs) a
 /// flushed line every 5 % of the steps and at least every minute.

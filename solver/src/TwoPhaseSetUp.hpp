@@ -52,6 +52,7 @@ inline SoilWaterSettings coupling_settings(const io::CaseConfig& config) {
   s.drag.terminal_velocity = c.terminal_velocity;
   s.drag.particle_reynolds = c.particle_reynolds;
   s.drag.min_water_fraction = c.min_water_fraction;
+  s.drag_start_time = c.drag_start_time;
   s.pore_pressure_cspm = c.pore_pressure_cspm;
   return s;
 }

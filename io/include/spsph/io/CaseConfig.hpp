@@ -28,6 +28,10 @@ struct BlockConfig {
   std::array<int, 3> count{1, 1, 1};  // nodes per axis
   Placement placement = Placement::NodeCentred;
   bool face_volume_fractions = true;  // edge 1/2, corner 1/4 masses
+  // 2D: nodes above the line through these two points (a sloping free surface, e.g. the debris
+  // flow's reservoir behind the lock gate) are left out.
+  bool has_top_surface = false;
+  std::array<Vec3, 2> top_surface{};
 };
 
 struct MaterialConfig {
@@ -82,6 +86,7 @@ struct ProbeConfig {
   std::string name;   // CSV column, e.g. "ux_x0", "sxx_x0035"
   std::string field;  // "ux", "uy", "sxx", "syy", "sxy", "szz", "eps_p", "x", "y"
   std::string set;    // "nodes" or "stress_points"
+  std::string phase;  // [[phase]] cases: the phase sampled (empty: the first)
   Vec3 point{};       // sampled at the particle nearest to this point at t = 0 [m]
 };
 
@@ -195,6 +200,10 @@ struct GravityConfig {
 
 struct OutputConfig {
   double checkpoint_interval = 0;  // [s] between checkpoints (checkpoint.h5); 0: none
+  // 2D moving cases: the x range [m] of a camera window (the debris flow's field of view), whose
+  // flow height, node count and peak horizontal velocity flow.csv then records per frame.
+  bool has_flow_window = false;
+  std::array<double, 2> flow_window{};
 };
 
 /// How the soil and water phases of a two-phase case interact (`[coupling]`, thesis Chapter 8).
@@ -207,6 +216,7 @@ struct CouplingConfig {
   double terminal_velocity = 0;      // U_t [m/s]
   double particle_reynolds = 0;      // Re_p [-]
   double min_water_fraction = 0.05;  // lower bound of phi_w in C_D
+  double drag_start_time = 0;        // [s] the drag acts from this time on (the thesis settles without it)
   bool pore_pressure_cspm = false;   // CSPM-corrected pore-pressure gradient (not in the thesis)
 };
 

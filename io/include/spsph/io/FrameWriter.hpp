@@ -60,6 +60,7 @@ struct ParticleFrame {
   int dim = 2;      // 1, 2 or 3
   std::size_t count = 0;
   std::vector<FieldBlock> fields;  // must contain "position" with `dim` components
+  std::string phase;               // multi-phase runs: the phase's name, the set's "phase" attribute
 };
 
 class FrameWriter;

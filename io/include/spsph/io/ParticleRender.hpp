@@ -26,6 +26,9 @@ struct Viewport {
 struct RenderInput {
   std::vector<double> x, y, value;     // the coloured set (same sizes)
   std::vector<double> grey_x, grey_y;  // optional set drawn in grey (may be empty)
+  /// Non-empty: `value` holds category numbers 0, 1, ... (e.g. the phase of each node), drawn in
+  /// the fixed colours of `category_colour` and named in a legend in place of the colour bar.
+  std::vector<std::string> category_names;
 };
 
 struct RenderOptions {
@@ -58,6 +61,8 @@ struct RenderLayout {
 
 /// Colour of the grey set, and of non-finite values.
 constexpr Rgb render_grey{175, 175, 175};
+/// Colours of the categories 0, 1, ...: soil brown, water blue, then green, red, purple (cycled).
+Rgb category_colour(std::size_t k);
 constexpr Rgb render_invalid{255, 0, 255};
 
 /// The viridis colour map (matplotlib), 16 tabulated points, linear in between; t clamped to [0, 1].

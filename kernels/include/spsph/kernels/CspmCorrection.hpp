@@ -40,6 +40,33 @@ void compute_cspm_correction(const ExecSpace& exec, const NeighbourList<MemorySp
       });
 }
 
+/// Whether a correction M = A^-1 amplifies gradients by at most `max_gain` (its largest absolute
+/// row sum). A full support gives M = I (gain 1), a flat free surface about 2 in its normal
+/// direction; a node with only a few neighbours gives an A near singular and gains of 10 and more,
+/// which turn the noise of its few neighbours into forces.
+template <int Dim, class Correction>
+KOKKOS_INLINE_FUNCTION bool correction_within_gain(const Correction& correction, int i, Real max_gain) {
+  for (int r = 0; r < Dim; ++r) {
+    Real row = 0;
+    for (int c = 0; c < Dim; ++c) row += math::abs(correction(i, r, c));
+    if (!(row <= max_gain)) return false;
+  }
+  return true;
+}
+
+/// Replaces every correction whose gain exceeds `max_gain` by the identity (the plain SPH
+/// gradient): the correction is meant for truncated supports, not for nearly isolated nodes.
+template <class ExecSpace, int Dim, class MemorySpace>
+void limit_cspm_correction(const ExecSpace& exec, const TensorField<Dim, MemorySpace>& correction, Real max_gain) {
+  Kokkos::parallel_for(
+      "spsph::limit_cspm_correction", Kokkos::RangePolicy<ExecSpace>(exec, 0, correction.extent(0)),
+      KOKKOS_LAMBDA(const int i) {
+        if (correction_within_gain<Dim>(correction, i, max_gain)) return;
+        for (int r = 0; r < Dim; ++r)
+          for (int c = 0; c < Dim; ++c) correction(i, r, c) = r == c ? 1 : 0;
+      });
+}
+
 /// Corrected kernel gradient dW~_b = sum_c dW_c M_cb for target i (identity when `correction` is
 /// empty).
 template <int Dim, class Correction>

@@ -30,6 +30,7 @@ namespace spsph {
 struct SoilWaterSettings {
   Real grain_density = 0;           // rho_s, intrinsic [kg/m^3]: phi_s = rho^(s) / rho_s
   DragParameters drag{};            // law None: no drag (the thesis's initialisation and variant (a))
+  Real drag_start_time = 0;         // [s] no drag before it (the thesis's settling behind the gate)
   bool pore_pressure_cspm = false;  // CSPM-corrected pore-pressure gradient (not in the thesis)
 };
 
@@ -58,6 +59,9 @@ class SoilWaterCoupling {
       if (soil_correction_.extent(0) != s.position.extent(0))
         soil_correction_ = TensorField<Dim, memory_space>("coupling.soil_cspm", s.position.extent(0));
       compute_cspm_correction(exec_, soil_soil_, s.position, s.position, s.mass, s.density, kernel_, soil_correction_);
+      // Soil nodes that have run almost alone (the debris flow's front, spray over the water) keep
+      // the plain gradient: their near-singular correction blew the coarse variant (a) up.
+      limit_cspm_correction(exec_, soil_correction_, kMaxPorePressureCorrectionGain);
     }
     const std::size_t ns = s.position.extent(0), nw = w.position.extent(0);
     if (soil_fraction_.extent(0) != ns) {
@@ -93,7 +97,7 @@ class SoilWaterCoupling {
 
   /// Pore pressure and drag, after the phases' rates (the water's stage pressure is then known).
   template <class Soil, class Water>
-  void add_rates(Real /*t*/, Soil& soil, Water& water) {
+  void add_rates(Real t, Soil& soil, Water& water) {
     const auto s = soil.stage(), w = water.stage();
     const auto phi_w = water.water_fraction();
     const auto rho_w = w.density;
@@ -110,7 +114,7 @@ class SoilWaterCoupling {
     shepard_interpolate(exec_, soil_water_, s.position, w.position, w.mass, partial, kernel_, p_multi, soil_pressure_);
     add_pore_pressure_gradient(exec_, soil_soil_, soil_soil_pairs_, s.mass, s.density, column(soil_fraction_),
                                column(soil_pressure_), soil_correction_, s.acceleration);
-    if (settings_.drag.law == DragLaw::None) return;
+    if (settings_.drag.law == DragLaw::None || t < settings_.drag_start_time) return;
     // Eq. (8.55): each phase's velocity at the other's nodes; then (8.53)-(8.54)
     shepard_interpolate(exec_, soil_water_, s.position, w.position, w.mass, partial, kernel_, w.velocity,
                         soil_water_velocity_);
@@ -138,6 +142,8 @@ class SoilWaterCoupling {
   NeighbourList<memory_space> soil_soil_, soil_water_, water_soil_;
   PairKernelCache<Dim, memory_space> soil_soil_pairs_;
   TensorField<Dim, memory_space> soil_correction_;  // empty unless pore_pressure_cspm
+  // Above it the plain gradient is used: 4 is a corner (a quarter support) with margin.
+  static constexpr Real kMaxPorePressureCorrectionGain = 4;
   Multi soil_fraction_, soil_pressure_, soil_water_velocity_;
   Multi water_fraction_, water_soil_velocity_, water_pressure_;
   ScalarField<memory_space> water_partial_density_;
