@@ -73,7 +73,9 @@ foreach(bad unknown_key:material.youngs_modulus missing_dx:dx zero_dx:dx negativ
             end_time_huge:time.end_time gravity_huge:gravity.acceleration probe_far:probe[0].point
             block_huge:block[0].count deep_nesting:deep_nesting.toml:45 wall_far:wall[0].points[2]
             coupling_missing_phase:coupling.water solid_fraction_one:coupling.solid_fraction
-            water_phase_soil_material:material.model drag_without_reynolds:coupling.particle_reynolds)
+            water_phase_soil_material:material.model drag_without_reynolds:coupling.particle_reynolds
+            probe_unknown_phase:probe[0].phase drag_start_negative:coupling.drag_start_time
+            flow_window_reversed:output.flow_window top_surface_backwards:block[0].top_surface)
   string(REPLACE ":" ";" parts "${bad}")
   list(GET parts 0 name)
   list(SUBLIST parts 1 -1 key_parts)
@@ -192,3 +194,14 @@ add_test(NAME water.gate_holds_then_releases
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/water/check_gate.sh $<TARGET_FILE:spsph>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/water/water_column_gate.toml ${CMAKE_CURRENT_BINARY_DIR}/water_gate_out)
 set_tests_properties(water.gate_holds_then_releases PROPERTIES LABELS "regression;water" TIMEOUT 600)
+# The debris flow on the 31 degree flume (thesis Section 8.5.3), coarse: settled behind the gate
+# (hydrostatic p_w under the tilted gravity, at rest), then released (walls hold, no soil node
+# faster than free fall); variant (b) restarted from its settled checkpoint with both drag laws.
+add_test(NAME water.debris_flow_coarse
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/water/check_debris_flow.sh $<TARGET_FILE:spsph> ${PROJECT_SOURCE_DIR}/cases
+                 ${CMAKE_CURRENT_BINARY_DIR}/debris_flow_out std)
+add_test(NAME water.debris_flow_coarse_sp
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/water/check_debris_flow.sh $<TARGET_FILE:spsph> ${PROJECT_SOURCE_DIR}/cases
+                 ${CMAKE_CURRENT_BINARY_DIR}/debris_flow_sp_out sp)
+set_tests_properties(water.debris_flow_coarse water.debris_flow_coarse_sp PROPERTIES LABELS "regression;water"
+                     SKIP_RETURN_CODE 77 TIMEOUT 1500)
