@@ -48,15 +48,24 @@ std::vector<io::ParticleFrame> frames_of(Simulation<Dim, MS>& simulation, const 
       for (std::size_t f = frames.size() - (points.size() > 0 ? 2 : 1); f < frames.size(); ++f)
         frames[f].phase = phase_names[p];
   }
-  // The dummy nodes behind the walls (fixed; written with every frame so each frame is complete).
+  // The dummy nodes behind the walls (fixed; written with every frame so each frame is complete),
+  // less those of walls already removed (a lock gate: their masses are zero from then on).
   if (simulation.walls().active()) {
     const auto& dummies = simulation.walls().dummies();
+    const std::vector<double> position = flatten(dummies.position), distance = flatten(dummies.wall_distance),
+                              mass = flatten(dummies.mass);
+    std::vector<double> kept_position, kept_distance;
+    for (std::size_t k = 0; k < mass.size(); ++k) {
+      if (mass[k] == 0) continue;
+      kept_position.insert(kept_position.end(), position.begin() + Dim * k, position.begin() + Dim * (k + 1));
+      kept_distance.push_back(distance[k]);
+    }
     io::ParticleFrame frame;
     frame.set = "dummy_nodes";
     frame.dim = Dim;
-    frame.count = dummies.size();
-    frame.fields.push_back({"position", Dim, flatten(dummies.position), io::FieldKind::Vector});
-    frame.fields.push_back({"wall_distance", 1, flatten(dummies.wall_distance), io::FieldKind::Auto});
+    frame.count = kept_distance.size();
+    frame.fields.push_back({"position", Dim, std::move(kept_position), io::FieldKind::Vector});
+    frame.fields.push_back({"wall_distance", 1, std::move(kept_distance), io::FieldKind::Auto});
     frames.push_back(std::move(frame));
   }
   return frames;

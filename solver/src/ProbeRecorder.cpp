@@ -126,7 +126,11 @@ ProbeRecorder<Dim>::ProbeRecorder(const io::CaseConfig& config, Simulation<Dim, 
     group->slot.push_back(p);
     group->host_particle.push_back(best);
     group->host_code.push_back(code);
-    if (!on_points && has_points && code >= ProbeStress && code < ProbePosition) group->needs_interpolation = true;
+    // Node stresses that exist only as output: interpolated from the stress-points (Stress-Particle
+    // SPH) or -p_w I from the water's pressure (wcsph). Refreshed before each sample.
+    const auto& method = config.phases.empty() ? config.method : config.phases[phase_index].method;
+    const bool derived_stress = has_points || method.method == io::Method::WeaklyCompressibleSph;
+    if (!on_points && derived_stress && code >= ProbeStress && code < ProbePosition) group->needs_interpolation = true;
     if (log)
       *log << "probe " << probe.name << ": " << probe.field << " at "
            << (config.phase_names.empty() ? "" : config.phase_names[phase_index] + " ")

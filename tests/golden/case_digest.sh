@@ -17,7 +17,7 @@ else
     { cat "$out.log" >&2; exit 1; }
   echo "# $case, $steps steps $*"
 fi
-for f in probes.csv flow.csv; do
+for f in probes.csv $(cd "$out" && ls flow.csv flow_*.csv 2> /dev/null); do  # flow_<phase>.csv: multi-phase
   [ -f "$out/$f" ] && { echo "== $f"; cat "$out/$f"; }
 done
 echo "== summary.json"

@@ -7,9 +7,10 @@ The references are analytic, not earlier runs:
   p_w = rho_w |g| (z_s - z) with z the height against g and z_s that of the case's horizontal free
   surface (through the point --surface), within --tolerance of rho_w |g| H (H the deepest node's
   depth) at every node more than h from the free surface and the walls;
-  flowing (every later frame): no node below the bed (walls hold), and no soil node on the bed
-  faster than free fall from the top of the reservoir, |u| <= sqrt(2 |g| (z_top - z)) (energy: the
-  flow is driven by gravity alone); the soil reaches the camera window.
+  flowing (every later frame): no node below the bed (walls hold); the kinetic energy of both
+  phases at most the potential energy released since the settled frame (+2 % for the time
+  integration: gravity drives the flow, walls, viscosity and drag only dissipate); the soil
+  reaches the camera window.
 Prints the peak soil u_x (the thesis: about 3 m/s; the experiment: 1.2 m/s), the window arrival
 times and, with --compare OTHER, the gap between the water and soil fronts in both runs.
 """
@@ -131,33 +132,54 @@ def main():
         if abs(probe_err) > a.tolerance:
             failures.append(f"the water probe reads {row['water_syy_gate_foot']:.1f} Pa, not {expected_foot:.1f} Pa")
 
-    # --- flowing: walls hold, energy bound
-    z_top = z_s
-    worst_bed, worst_ratio, worst_t = 0.0, 0.0, 0.0
+    # --- flowing: walls hold, and the energy balance. The kinetic energy of both phases (flow_*.csv,
+    # J/m) cannot exceed the potential energy released since the settled frame: the flow is driven
+    # by gravity alone, and the walls, the viscosity and the drag only take energy out. The node
+    # masses come from a checkpoint (they never change); the node order is stable.
+    soil = rows(os.path.join(a.out, "flow_soil.csv"))
+    water = rows(os.path.join(a.out, "flow_water.csv"))
+    checkpoint = next(os.path.join(a.out, c) for c in ("checkpoint.h5", "checkpoint.previous.h5")
+                      if os.path.exists(os.path.join(a.out, c)))
+    with h5py.File(checkpoint, "r") as c:
+        masses = [c["state/phase0/nodes/mass"][:].ravel(), c["state/phase1/nodes/mass"][:].ravel()]
+    sets = ("nodes", "phase1_nodes")
+    potential = lambda fr: sum(gn * float(m @ height(fr[s + "/position"][:])) for s, m in zip(sets, masses))
+    kinetic_at = {round(q["time"], 9): q["kinetic_energy"] for q in soil}
+    for q in water:
+        kinetic_at[round(q["time"], 9)] = kinetic_at.get(round(q["time"], 9), 0) + q["kinetic_energy"]
+    pe_settled = potential(f["frames"][settled])
+    ke_settled = kinetic_at[round(t_settled, 9)]
+    worst_bed, worst_ratio, worst_t, fastest, fastest_t = 0.0, 0.0, 0.0, 0.0, 0.0
     for k, t in zip(keys, times):
         if t <= a.gate_time:
             continue
         fr = f["frames"][k]
-        for s in ("nodes", "phase1_nodes"):
+        for s in sets:
             x = fr[s + "/position"][:]
             on_bed = (x[:, 0] > 0) & (x[:, 0] < a.bed_end)
             if on_bed.any():
                 worst_bed = min(worst_bed, x[on_bed, 1].min())
+        released = pe_settled - potential(fr)
+        ke = kinetic_at.get(round(t, 9), float("nan"))
+        if released > 0 and (ke - ke_settled) / released > worst_ratio:
+            worst_ratio, worst_t = (ke - ke_settled) / released, t
+        # The fastest soil node on the bed against free fall from the reservoir's top (a dam-break
+        # front may exceed it: Ritter's 2 sqrt(g H) against sqrt(2 g H); reported, not asserted).
         x, u = fr["nodes/position"][:], fr["nodes/velocity"][:]
         on_bed = (x[:, 0] < a.bed_end) & (x[:, 1] >= 0)
-        bound = np.sqrt(2 * gn * np.maximum(z_top - height(x[on_bed]), 0))
-        ratio = (np.linalg.norm(u[on_bed], axis=1) / np.maximum(bound, 1e-12)).max() if on_bed.any() else 0
-        if ratio > worst_ratio:
-            worst_ratio, worst_t = ratio, t
-    print(f"after the release: lowest node over the bed y = {worst_bed:+.4f} m; fastest soil node on the bed "
-          f"at {100 * worst_ratio:.0f} % of free fall from the reservoir's top (t = {worst_t:.2f} s)")
+        if on_bed.any():
+            bound = np.sqrt(2 * gn * np.maximum(z_s - height(x[on_bed]), 1e-12))
+            r = (np.linalg.norm(u[on_bed], axis=1) / bound).max()
+            if r > fastest:
+                fastest, fastest_t = r, t
+    print(f"after the release: lowest node over the bed y = {worst_bed:+.4f} m; kinetic energy at most "
+          f"{100 * worst_ratio:.1f} % of the potential energy released (t = {worst_t:.2f} s); fastest soil node "
+          f"on the bed at {100 * fastest:.0f} % of free fall from the reservoir's top (t = {fastest_t:.2f} s)")
     if worst_bed < -0.25 * a.dx:
         failures.append(f"a node went through the bed (y = {worst_bed:.4f} m)")
-    if worst_ratio > 1:
-        failures.append(f"a soil node outran free fall ({100 * worst_ratio:.0f} %): energy came from nowhere")
+    if worst_ratio > 1.02:
+        failures.append(f"the kinetic energy reached {100 * worst_ratio:.1f} % of the potential energy released")
 
-    soil = rows(os.path.join(a.out, "flow_soil.csv"))
-    water = rows(os.path.join(a.out, "flow_water.csv"))
     arrival = lambda r: next((q["time"] for q in r if q["window_nodes"] > 0), float("nan"))
     t_soil, t_water = arrival(soil), arrival(water)
     peak = max(q["max_velocity_x"] for q in soil)

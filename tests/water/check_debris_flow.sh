@@ -4,7 +4,8 @@
 # checkpoint. Usage: check_debris_flow.sh SPSPH CASES_DIR OUT [std|sp]
 #   std: variant (a) from t = 0; variant (b) settled once to 2 s, then restarted twice from its
 #        checkpoint, with the quadratic drag of its case and with --set coupling.drag=linear;
-#        check_debris_flow.py on each, (b) against (a): the drag keeps the fronts together.
+#        check_debris_flow.py on each, (b) against (a): the drag keeps the fronts together; and
+#        (b) unbroken, bitwise equal to (b) restarted.
 #   sp:  variant (a) with the Stress-Particle SPH soil.
 # One OpenMP thread: at these sizes (under 1000 particles) a second thread only waits.
 set -eu
@@ -39,3 +40,14 @@ for b in b b_linear; do
   echo "== $b"
   "$python" "$here/check_debris_flow.py" "$out/$b" "${geometry[@]}" --compare "$out/a" --closer-than-compared
 done
+# The restart is exact: (b) unbroken ends bitwise equal to (b) restarted from its settled state.
+run b_whole "$cases/debris_flow_coarse_b.toml"
+digest="$here/../golden/case_digest.sh"
+"$digest" --digest-only "$out/b_whole" | grep -v '"checkpoint"' > "$out/b_whole.digest"
+"$digest" --digest-only "$out/b" | grep -v '"checkpoint"' > "$out/b.digest"
+cmp -s "$out/b_whole.digest" "$out/b.digest" || {
+  diff "$out/b_whole.digest" "$out/b.digest" | head -20
+  echo "FAIL: variant (b) restarted from the settled checkpoint differs from the unbroken run"
+  exit 1
+}
+echo "variant (b) restarted at t = 2 s: bitwise equal to the unbroken run (flow, probes, summary, last frame)"

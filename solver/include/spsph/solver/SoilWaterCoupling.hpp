@@ -58,7 +58,10 @@ class SoilWaterCoupling {
     if (settings_.pore_pressure_cspm) {
       if (soil_correction_.extent(0) != s.position.extent(0))
         soil_correction_ = TensorField<Dim, memory_space>("coupling.soil_cspm", s.position.extent(0));
-      compute_cspm_correction(exec_, soil_soil_, s.position, s.position, s.mass, s.density, kernel_, soil_correction_);
+      // The step's final density, not the stage buffer's (which holds the last stage's and is not
+      // part of a checkpoint: with an evolving phi_s a restart then differed).
+      compute_cspm_correction(exec_, soil_soil_, s.position, s.position, s.mass, soil.nodes().density, kernel_,
+                              soil_correction_);
       // Soil nodes that have run almost alone (the debris flow's front, spray over the water) keep
       // the plain gradient: their near-singular correction blew the coarse variant (a) up.
       limit_cspm_correction(exec_, soil_correction_, kMaxPorePressureCorrectionGain);
