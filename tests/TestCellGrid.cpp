@@ -98,6 +98,15 @@ TEST(CellGrid, RejectsNonPositiveRadius) {
   EXPECT_THROW(spsph::build_cell_grid(Kokkos::DefaultHostExecutionSpace(), x, -1.0), std::invalid_argument);
 }
 
+// A diverged state can leave finite positions whose span overflows (found by the fuzz test: a
+// water tank with c0 = 1e-9 m/s); the grid refuses them instead of searching a cell size forever.
+TEST(CellGrid, RejectsASpanThatOverflows) {
+  spsph::VectorField<2, Kokkos::HostSpace> x("x", 2);
+  x(0, 0) = -1e308, x(0, 1) = 0;
+  x(1, 0) = 1e308, x(1, 1) = 0;
+  EXPECT_THROW(spsph::build_cell_grid(Kokkos::DefaultHostExecutionSpace(), x, 0.1), std::domain_error);
+}
+
 TEST(CellGrid, SliceSortHandlesLongAndShortRuns) {
   for (const int n : {0, 1, 2, 31, 32, 33, 1000}) {
     Kokkos::View<int*, Kokkos::HostSpace> v("v", n + 2);

@@ -10,6 +10,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <stdexcept>
 
 namespace spsph::setup {
 
@@ -50,7 +52,13 @@ void add_end_state_metrics(const io::CaseConfig& config, Simulation<Dim, MS>& si
                      {"momentum_x", momentum[0]}};
   if constexpr (Dim >= 2) {
     summary.metrics.push_back({"momentum_y", momentum[1]});
-    summary.metrics.push_back({"syy_roughness", syy_roughness<Dim>(phase, config.dx)});
+    // After a divergence the particles may be too far apart for a cell grid: no roughness then.
+    double roughness = std::numeric_limits<double>::quiet_NaN();
+    try {
+      roughness = syy_roughness<Dim>(phase, config.dx);
+    } catch (const std::domain_error&) {
+    }
+    summary.metrics.push_back({"syy_roughness", roughness});
   }
 }
 

@@ -158,9 +158,14 @@ CellGrid<Dim, MemorySpace> build_cell_grid(const ExecSpace& exec, const VectorFi
   grid.positions = x;
   const BoundingBox<Dim> box = compute_bounding_box(exec, x);
   // NaN or inf positions (a diverged state) give no grid: the cell size search below would never end.
-  for (int d = 0; d < Dim; ++d)
+  for (int d = 0; d < Dim; ++d) {
     if (!std::isfinite(box.lower[d]) || !std::isfinite(box.upper[d]))
       throw std::domain_error("build_cell_grid: particle positions are not finite (the state has diverged)");
+    // Finite positions whose span overflows (|x| near 1e308) would make the cell-size search
+    // below divide inf by inf and never end.
+    if (!std::isfinite(box.upper[d] - box.lower[d]))
+      throw std::domain_error("build_cell_grid: the particles span more than 1e308 m (the state has diverged)");
+  }
   // A hair above the radius: a point pair closer than the radius can then never be two cells apart
   // through rounding of (x - origin) / cell_size.
   Real cell = search_radius * (1 + 1e-8);
