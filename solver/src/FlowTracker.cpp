@@ -13,9 +13,9 @@ const std::vector<std::string> surface_columns{"x", "height"};
 
 }  // namespace
 
-FlowTracker::FlowTracker(double dx, std::size_t phase, std::string stem, std::string prefix,
+FlowTracker::FlowTracker(double dx, std::size_t phase, std::string suffix, std::string prefix,
                          std::optional<std::array<double, 2>> window)
-    : dx_(dx), phase_(phase), stem_(std::move(stem)), prefix_(std::move(prefix)), window_(window) {}
+    : dx_(dx), phase_(phase), suffix_(std::move(suffix)), prefix_(std::move(prefix)), window_(window) {}
 
 std::deque<FlowTracker> flow_trackers(const io::CaseConfig& config, int dim) {
   std::deque<FlowTracker> trackers;
@@ -23,12 +23,12 @@ std::deque<FlowTracker> flow_trackers(const io::CaseConfig& config, int dim) {
   std::optional<std::array<double, 2>> window;
   if (config.output.has_flow_window) window = config.output.flow_window;
   if (config.phases.empty()) {
-    if (config.method.update_positions) trackers.emplace_back(config.dx, 0, "flow", "", window);
+    if (config.method.update_positions) trackers.emplace_back(config.dx, 0, "", "", window);
     return trackers;
   }
   for (std::size_t p = 0; p < config.phases.size(); ++p)
     if (config.phases[p].method.update_positions)
-      trackers.emplace_back(config.dx, p, "flow_" + config.phase_names[p], config.phase_names[p] + ".", window);
+      trackers.emplace_back(config.dx, p, "_" + config.phase_names[p], config.phase_names[p] + ".", window);
   return trackers;
 }
 
@@ -37,8 +37,7 @@ void FlowTracker::open(const std::filesystem::path& directory, const std::option
   if (window_)
     for (const char* c : {"max_velocity_x", "window_height", "window_nodes", "window_max_velocity_x"})
       columns.push_back(c);
-  const std::string flow = stem_ + ".csv";
-  const std::string surface = "free_surface" + stem_.substr(4) + ".csv";  // flow_soil -> free_surface_soil
+  const std::string flow = "flow" + suffix_ + ".csv", surface = "free_surface" + suffix_ + ".csv";
   if (continued) {
     flow_.emplace(directory / flow, columns, *continued / flow, flow_rows_);
     surface_.emplace(directory / surface, surface_columns, *continued / surface, surface_rows_);
@@ -51,7 +50,7 @@ void FlowTracker::open(const std::filesystem::path& directory, const std::option
 void FlowTracker::archive_state(io::StateArchive& archive) {
   using io::archive_value;
   if (flow_) flow_rows_ = flow_->rows(), surface_rows_ = surface_->rows();
-  const std::string group = stem_ + "/";
+  const std::string group = "flow" + suffix_ + "/";
   archive_value(archive, group + "rows", flow_rows_);
   archive_value(archive, group + "free_surface_rows", surface_rows_);
   for (auto [name, value] : {std::pair{"kinetic_energy", &kinetic_},

@@ -130,10 +130,10 @@ class ProbeRecorder {
 /// core/FlowMetrics.hpp: run-out, stop time (kinetic energy below 1e-3 of its peak), fracture count.
 class FlowTracker {
  public:
-  /// The metrics of the phase numbered `phase`: in `stem`.csv and free_surface`suffix`.csv, checkpointed
-  /// under `stem`/, and in the summary with `prefix` (empty for a single phase). With a window, flow.csv
+  /// The metrics of the phase numbered `phase`: in flow`suffix`.csv and free_surface`suffix`.csv, checkpointed
+  /// under flow`suffix`/, and in the summary with `prefix` (empty for a single phase). With a window, flow.csv
   /// also holds the flow height, node count and peak u_x of the nodes in it, and the peak u_x of all.
-  FlowTracker(double dx, std::size_t phase, std::string stem, std::string prefix,
+  FlowTracker(double dx, std::size_t phase, std::string suffix, std::string prefix,
               std::optional<std::array<double, 2>> window);
   std::size_t phase() const { return phase_; }
   /// Starts flow.csv and free_surface.csv in `directory`, or continues those of `continued` (a
@@ -152,7 +152,7 @@ class FlowTracker {
   static constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   double dx_;
   std::size_t phase_;
-  std::string stem_, prefix_;
+  std::string suffix_, prefix_;  // suffix_: "" (one phase) or "_<phase>"
   std::optional<std::array<double, 2>> window_;
   std::optional<io::ProbeWriter> flow_, surface_;
   std::size_t flow_rows_ = 0, surface_rows_ = 0;  // restored from a checkpoint: rows to keep
