@@ -196,7 +196,8 @@ add_test(NAME water.gate_holds_then_releases
 set_tests_properties(water.gate_holds_then_releases PROPERTIES LABELS "regression;water" TIMEOUT 600)
 # The debris flow on the 31 degree flume (thesis Section 8.5.3), coarse: settled behind the gate
 # (hydrostatic p_w under the tilted gravity, at rest), then released (walls hold, no soil node
-# faster than free fall); variant (b) restarted from its settled checkpoint with both drag laws.
+# faster than free fall); variant (b) restarted from its settled checkpoint with both drag laws;
+# each soil method on its own.
 add_test(NAME water.debris_flow_coarse
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/water/check_debris_flow.sh $<TARGET_FILE:spsph> ${PROJECT_SOURCE_DIR}/cases
                  ${CMAKE_CURRENT_BINARY_DIR}/debris_flow_out std)
@@ -204,4 +205,4 @@ add_test(NAME water.debris_flow_coarse_sp
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/water/check_debris_flow.sh $<TARGET_FILE:spsph> ${PROJECT_SOURCE_DIR}/cases
                  ${CMAKE_CURRENT_BINARY_DIR}/debris_flow_sp_out sp)
 set_tests_properties(water.debris_flow_coarse water.debris_flow_coarse_sp PROPERTIES LABELS "regression;water"
-                     SKIP_RETURN_CODE 77 TIMEOUT 1500)
+                     SKIP_RETURN_CODE 77 TIMEOUT 2400)

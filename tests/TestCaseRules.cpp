@@ -32,10 +32,9 @@ void expect_error(const std::string& name, const std::vector<std::string>& overr
   }
 }
 
-TEST(CaseRules, StressParticleSphNeedsConstantDensity) {
-  expect_error("slope_elastic_sp", {"method.density=\"continuity\""}, "method.density", "constant density only");
-  EXPECT_NO_THROW(
-      spsph::io::parse_case_string(bundled("slope_elastic_std"), "s.toml", {"method.density=\"continuity\""}));
+TEST(CaseRules, EitherSoilMethodTakesAContinuityDensity) {
+  for (const char* name : {"slope_elastic_sp", "slope_elastic_std"})
+    EXPECT_NO_THROW(spsph::io::parse_case_string(bundled(name), "s.toml", {"method.density=\"continuity\""})) << name;
 }
 
 TEST(CaseRules, DisplacementProbesNeedTheNodes) {

@@ -131,8 +131,9 @@ struct Make {
     return s;
   }
 
-  static StressParticle stress_particle(Variant v, int nx = 12) {
+  static StressParticle stress_particle(Variant v, int nx = 12, bool continuity_density = false) {
     auto settings = moving_settings<spsph::StressParticleSettings<2>>();
+    settings.continuity_density = continuity_density;
     const auto nodes = thrown_nodes<MS>(nx);
     spsph::StressPointSet<2, MS> points;
     if (v == Variant::InsideSp2) {
@@ -170,6 +171,9 @@ std::vector<double> state_of(Solver& s) {
     if (f.size() == 0) continue;
     for (const auto& v : {host_values(f.position), host_values(f.velocity), host_values(f.stress)})
       all.insert(all.end(), v.begin(), v.end());
+    if (f.density.extent(0) == 0) continue;
+    const auto rho = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), f.density);
+    for (std::size_t i = 0; i < rho.extent(0); ++i) all.push_back(rho(i));
   }
   return all;
 }
@@ -224,6 +228,14 @@ TYPED_TEST(CheckpointRestore, OutsideIibVelocityVectorContinuesBitwise) {
   using Exec = typename TypeParam::exec_space;
   expect_restart_is_exact<Exec>([] { return Make<Exec>::stress_particle(Variant::OutsideIibVelocityVector); },
                                 "outside IIB velocity-vector");
+}
+
+TYPED_TEST(CheckpointRestore, StressParticleContinuityDensityContinuesBitwise) {
+  using Exec = typename TypeParam::exec_space;
+  for (const auto v : {Variant::InsideSp2, Variant::OutsideIibVelocityVector})
+    expect_restart_is_exact<Exec>(
+        [v] { return Make<Exec>::stress_particle(v, 12, true); },
+        v == Variant::InsideSp2 ? "inside SP2, continuity density" : "outside IIB, continuity density");
 }
 
 TYPED_TEST(CheckpointRestore, RestoringIntoOtherParticleCountsIsRefused) {

@@ -131,8 +131,6 @@ void check_method(const CaseConfig& c, const Checker& check) {
   check.non_negative("method.artificial_viscosity.sound_speed", me.av_sound_speed);
   check.magnitude_at_most("method.artificial_viscosity.sound_speed", me.av_sound_speed, kMaxSoundSpeed,
                           kMaxSoundSpeedWhy);
-  if (me.method == Method::StressParticleSph && me.density == DensityMode::Continuity)
-    check.fail("method.density", "stress_particle_sph supports constant density only (as in every thesis case)");
   check_stabilisation(c, check);
   check_water_method(c, check);
 }

@@ -171,9 +171,6 @@ CaseConfig parse_phases(const toml::table& root, const std::string& source, cons
   if (phases[0].method.h_over_dx != phases[1].method.h_over_dx || phases[0].method.kernel != phases[1].method.kernel)
     check.fail("phase[1].method.h_over_dx", "the soil and water phases must use the same kernel and h_over_dx");
   if (out.dim != 2) check.fail("dim", "two-phase cases are implemented in 2D");
-  if (out.coupling.evolve_solid_fraction && phases[0].method.method != Method::StandardSph)
-    check.fail("coupling.evolve_solid_fraction",
-               "an evolving phi_s needs the soil's continuity density, which only standard_sph has");
   (void)default_name;
   return out;
 }

@@ -35,6 +35,7 @@ void set_common_settings(const io::CaseConfig& config, SphSettings<Dim>& setting
   settings.update_positions = config.method.update_positions;
   settings.xsph_epsilon = config.method.xsph_epsilon;
   settings.lattice_spacing = config.dx;
+  settings.continuity_density = config.method.density == io::DensityMode::Continuity;
 }
 
 template void set_common_settings<1>(const io::CaseConfig&, SphSettings<1>&);

@@ -17,7 +17,6 @@ StandardSphSettings<Dim> standard_sph_settings(const io::CaseConfig& config) {
   StandardSphSettings<Dim> settings;
   set_common_settings<Dim>(config, settings);
   settings.cspm = config.method.cspm;
-  settings.continuity_density = config.method.density == io::DensityMode::Continuity;
   if (config.method.artificial_stress.enabled) {
     settings.artificial_stress_epsilon = config.method.artificial_stress.epsilon;
     settings.artificial_stress_exponent = config.method.artificial_stress.exponent;

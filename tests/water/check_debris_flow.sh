@@ -6,7 +6,9 @@
 #        checkpoint, with the quadratic drag of its case and with --set coupling.drag=linear;
 #        check_debris_flow.py on each, (b) against (a): the drag keeps the fronts together; and
 #        (b) unbroken, bitwise equal to (b) restarted.
-#   sp:  variant (a) with the Stress-Particle SPH soil.
+#   sp:  the same with the Stress-Particle SPH soil (outside IIB): (a) from t = 0, (b) settled and
+#        restarted with both drag laws, (b) against (a). (b)'s phi_s evolves on the nodes and each
+#        stress-point carries its node's.
 # One OpenMP thread: at these sizes (under 1000 particles) a second thread only waits.
 set -eu
 spsph=$1 cases=$2 out=$3 which=${4:-std}
@@ -26,20 +28,18 @@ run() {  # run NAME ARGS...: one spsph run, its log kept
   "$spsph" run "$@" --out "$out/$name" > "$out/$name.log" 2>&1 || { cat "$out/$name.log"; exit 1; }
   tail -n 2 "$out/$name.log"
 }
-if [ "$which" = sp ]; then
-  run a_sp "$cases/debris_flow_coarse_a_sp.toml"
-  "$python" "$here/check_debris_flow.py" "$out/a_sp" "${geometry[@]}"
-  exit 0
-fi
-run a "$cases/debris_flow_coarse_a.toml"
+suffix=
+[ "$which" = sp ] && suffix=_sp
+run a "$cases/debris_flow_coarse_a$suffix.toml"
 "$python" "$here/check_debris_flow.py" "$out/a" "${geometry[@]}"
-run b_settled "$cases/debris_flow_coarse_b.toml" --end-time 2.0
+run b_settled "$cases/debris_flow_coarse_b$suffix.toml" --end-time 2.0
 run b --restart "$out/b_settled/checkpoint.h5"
 run b_linear --restart "$out/b_settled/checkpoint.h5" --set coupling.drag=linear
 for b in b b_linear; do
   echo "== $b"
   "$python" "$here/check_debris_flow.py" "$out/$b" "${geometry[@]}" --compare "$out/a" --closer-than-compared
 done
+[ "$which" = sp ] && exit 0  # the bitwise restart is checked once, on the Standard SPH soil
 # The restart is exact: (b) unbroken ends bitwise equal to (b) restarted from its settled state.
 run b_whole "$cases/debris_flow_coarse_b.toml"
 digest="$here/../golden/case_digest.sh"

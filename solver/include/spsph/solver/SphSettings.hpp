@@ -1,6 +1,6 @@
 #pragma once
 // The method options every SPH phase shares: time step, smoothing length, artificial viscosity,
-// damping, gravity and its ramp, motion, and the Verlet skin. StandardSphSettings and
+// damping, gravity and its ramp, motion, the Verlet skin and the density mode. StandardSphSettings and
 // StressParticleSettings add their own.
 
 #include <spsph/core/Math.hpp>
@@ -26,6 +26,9 @@ struct SphSettings {
   /// The initial particle spacing dx [m], for the terms that scale with it (artificial stress,
   /// the velocity-vector stress-points).
   Real lattice_spacing = 0;
+  /// Evolve the node density by the continuity equation, Eq. (4.27) (in a two-phase soil, Eq.
+  /// (8.34) times rho_s: phi_s evolves); false: constant density.
+  bool continuity_density = false;
 };
 
 /// The node-momentum parameters of one RK4 stage at time t: AV constants, damping, and gravity

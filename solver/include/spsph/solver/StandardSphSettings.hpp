@@ -1,5 +1,5 @@
 #pragma once
-// The options of a Standard SPH phase (StandardSphPhase.hpp): CSPM, density, artificial stress and
+// The options of a Standard SPH phase (StandardSphPhase.hpp): CSPM, artificial stress and
 // particle shifting on top of the shared SphSettings.
 
 #include <spsph/kernels/ParticleShifting.hpp>
@@ -10,7 +10,6 @@ namespace spsph {
 template <int Dim>
 struct StandardSphSettings : SphSettings<Dim> {
   bool cspm = false;
-  bool continuity_density = false;  // else constant density
   /// Monaghan / Gray artificial stress, Eqs. (4.82)-(4.90) (2D): epsilon (0: off) and exponent n
   /// of f_ij = W(r_ij) / W(dx), dx = lattice_spacing. Between nodes only: a dummy node mirrors its
   /// partner's stress, and the wall already holds the material back.

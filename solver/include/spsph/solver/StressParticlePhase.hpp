@@ -25,6 +25,10 @@
 // Section 6.0, the Chapter 6 default) or move with their interpolated velocity by Eq. (4.113)
 // (algorithm (D), the inside approach's update; with XSPH, by the nodes' XSPH moves interpolated). With positions
 // fixed, node displacements are still integrated by Eq. (4.113) for output.
+//
+// Density: constant, or (settings.continuity_density) evolved on the nodes by continuity over their
+// node neighbours, with the stress-points' density following their nodes' at every stage
+// (StressParticleDensity.hpp). In a two-phase soil that is the evolving phi_s of Eq. (8.34).
 
 #include <spsph/core/NodeSet.hpp>
 #include <spsph/core/StressPointSet.hpp>
@@ -36,6 +40,7 @@
 #include <spsph/kernels/NodeConstraints.hpp>
 #include <spsph/kernels/PairKernelCache.hpp>
 #include <spsph/kernels/PositionUpdate.hpp>
+#include <spsph/kernels/StressParticleDensity.hpp>
 #include <spsph/kernels/StressParticleStage.hpp>
 #include <spsph/kernels/StressPointAdaptation.hpp>
 #include <spsph/kernels/StressPointMotion.hpp>
@@ -82,6 +87,10 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
     velocity_ = rk4::Field<Vector>(nodes_.velocity, "rk4.velocity");
     stress_ = rk4::Field<Stress>(points_.stress, "rk4.stress");
     plastic_ = rk4::Field<Scalar>(points_.plastic_strain, "rk4.plastic_strain");
+    if (settings_.continuity_density) {
+      density_ = rk4::Field<Scalar>(nodes_.density, "rk4.density");
+      point_stage_density_ = Scalar("stress_points.stage_density", m);
+    }
     displacement_scratch_ = Vector("nodes.displacement_scratch", n);
     allocate_motion_state();
     refresh_geometry(true);
@@ -104,9 +113,9 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
     refresh_walls(true);
   }
 
-  /// The nodes' stage state for a coupling (PhaseStage.hpp); the density is constant.
+  /// The nodes' stage state for a coupling (PhaseStage.hpp).
   PhaseStage<Dim, memory_space> stage() const {
-    return {nodes_.position, velocity_.stage, nodes_.mass, nodes_.density, velocity_.rate};
+    return {nodes_.position, velocity_.stage, nodes_.mass, node_stage_density(), velocity_.rate};
   }
 
   // ---- the RK4 step, driven by PhaseSimulation ----
@@ -115,6 +124,10 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
     velocity_.begin(exec_);
     stress_.begin(exec_);
     plastic_.begin(exec_);
+    if (settings_.continuity_density) {
+      density_.begin(exec_);
+      Kokkos::deep_copy(exec_, point_stage_density_, points_.density);
+    }
   }
 
   /// One stage's rates: the node loop (stress transfer, BCs, momentum) and the stress-point loop
@@ -122,9 +135,17 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
   void evaluate_rates(Real t) {
     MomentumParameters<Dim> params = stage_momentum_parameters<Dim>(settings_, sound_speed_, t);
     params.cspm = settings_.cspm_divergence;
-    const auto nodes = moving_particles(velocity_.stage, nodes_.mass, nodes_.density);
+    const auto nodes = moving_particles(velocity_.stage, nodes_.mass, node_stage_density());
+    Scalar point_density = points_.density;
+    if (settings_.continuity_density) {
+      stress_point_density_from_nodes(exec_, point_to_nodes_, point_pairs_.phi, points_.owner, density_.stage,
+                                      point_stage_density_);
+      node_continuity_density_rate(exec_, node_to_nodes_, node_node_pairs_, velocity_.stage, nodes_.mass,
+                                   density_.stage, node_walls_, density_.rate);
+      point_density = point_stage_density_;
+    }
     stress_particle_node_stage(exec_, node_to_points_, node_pairs_, node_to_nodes_, node_node_pairs_, nodes,
-                               stress_carriers(points_.mass, points_.density, stress_.stage), constraints_, params,
+                               stress_carriers(points_.mass, point_density, stress_.stage), constraints_, params,
                                node_stress_, velocity_.rate, node_walls_);
     walls_.add_repulsion(exec_, repulsion_pairs_, nodes_.position, velocity_.rate);
     stress_particle_point_stage(exec_, point_to_nodes_, point_pairs_, nodes, stress_.stage, plastic_.stage, material_,
@@ -136,6 +157,7 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
     velocity_.accumulate(exec_, s);
     stress_.accumulate(exec_, s);
     plastic_.accumulate(exec_, s);
+    if (settings_.continuity_density) density_.accumulate(exec_, s);
     const auto& u = velocity_.produced(s);
     apply_node_constraints(exec_, constraints_, u, node_stress_);
     if (isolated_nodes_ > 0) zero_isolated_node_velocities(exec_, isolated_, u);
@@ -146,6 +168,10 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
   /// The once-per-step move of step number `step` (1 for the first), or, with positions fixed, the
   /// node displacements by Eq. (4.113) for output.
   void end_step(Real dt, long step) {
+    // The stress-points' density of the new state, before the geometry refresh weighs with it.
+    if (settings_.continuity_density)
+      stress_point_density_from_nodes(exec_, point_to_nodes_, point_pairs_.phi, points_.owner, nodes_.density,
+                                      points_.density);
     if (settings_.update_positions)
       move_particles(dt, step);
     else
@@ -239,6 +265,7 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
            motion == StressPointMotion::VelocityVector;
   }
   bool adaptation() const { return settings_.adaptation.boundary || settings_.adaptation.isolated; }
+  Scalar node_stage_density() const { return settings_.continuity_density ? density_.stage : nodes_.density; }
 
   /// The combinations a phase cannot run, before anything is allocated.
   void check_settings() const {
@@ -311,7 +338,8 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
       if (isolated_.extent(0) != nodes_.size()) isolated_ = FlagField<memory_space>("nodes.isolated", nodes_.size());
       isolated_nodes_ = flag_nodes_without_stress_points(exec_, node_to_points_, node_phi_, isolated_);
     }
-    if (settings_.av_alpha > 0 || settings_.av_beta > 0)  // AV acts between nodes
+    // AV acts between nodes, and the continuity density sums over them
+    if (settings_.av_alpha > 0 || settings_.av_beta > 0 || settings_.continuity_density)
       update_pair_kernel_cache(exec_, node_to_nodes_, nodes_.position, nodes_.position, kernel_, node_node_pairs_);
   }
 
@@ -418,7 +446,7 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
   TensorField<Dim, memory_space> node_cspm_, point_cspm_;  // empty without CSPM
   InterpolationWeights<memory_space> node_phi_, point_phi_;
   TransferPairCache<Dim, memory_space> node_pairs_, point_pairs_;
-  PairKernelCache<Dim, memory_space> node_node_pairs_;  // node -> node kernel data, for AV
+  PairKernelCache<Dim, memory_space> node_node_pairs_;  // node -> node kernel data, for AV and continuity
   DummyWalls<Dim, memory_space> walls_;
   NeighbourList<memory_space> repulsion_pairs_;                 // node -> repulsive boundary particles
   DummyWallPairs<Dim, memory_space> node_walls_, point_walls_;  // -> dummy pairs (inactive without walls)
@@ -439,6 +467,8 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
   rk4::Field<Vector> velocity_;
   rk4::Field<Stress> stress_;
   rk4::Field<Scalar> plastic_;
+  rk4::Field<Scalar> density_;  // nodes; empty with constant density
+  Scalar point_stage_density_;  // the stress-points' density at the stage (continuity density only)
   Real sound_speed_ = 0;
 };
 
