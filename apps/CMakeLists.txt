@@ -12,6 +12,7 @@ add_custom_command(
   COMMENT "Embedding bundled cases")
 
 add_executable(spsph spsph/main.cpp spsph/CommandLine.cpp spsph/InfoCommand.cpp spsph/CaseCommands.cpp spsph/RenderCommand.cpp
+                     spsph/CompareCommand.cpp
                      ${spsph_bundled_cases_cpp})
 target_include_directories(spsph PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/spsph)
 target_link_libraries(spsph PRIVATE spsph::solver CLI11::CLI11 nlohmann_json::nlohmann_json spsph_warnings)

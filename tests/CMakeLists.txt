@@ -115,6 +115,12 @@ add_test(NAME app.render_png
          COMMAND ${CMAKE_COMMAND} -DSPSPH=$<TARGET_FILE:spsph> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/render_out
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_render.cmake)
 set_tests_properties(app.render_png PROPERTIES LABELS app)
+# `spsph compare`: the same run is the same (also bitwise), a 1e-6 change of E is found, frames
+# only one file has differ, bad input exits 2.
+add_test(NAME app.compare_outputs
+         COMMAND ${CMAKE_COMMAND} -DSPSPH=$<TARGET_FILE:spsph> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/compare_out
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_compare.cmake)
+set_tests_properties(app.compare_outputs PROPERTIES LABELS app)
 # ParaView reads output.xmf: each set one block whose name holds at every time step, ExtractBlock by
 # name non-empty at the last one, named stress/vector components, geometry and values as in
 # output.h5. Skipped (exit 77) without pvpython/xvfb-run (ci/bootstrap.sh --with-paraview).

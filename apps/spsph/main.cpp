@@ -7,6 +7,8 @@
 //   spsph cases                              list the bundled cases
 //   spsph render OUTPUT.h5 [--frame N|last] [--set S] [--field F] [--out FILE.png] ...
 //                                            a PNG picture of one frame of a run's output
+//   spsph compare A/output.h5 B/output.h5 [--rtol R] [--atol A] [--quiet]
+//                                            the same within a tolerance? (exit 0, or 1: they differ)
 //   spsph --threads N SUBCOMMAND ...         N threads (OpenMP); also after `run`
 //   spsph --kokkos-help                      Kokkos' own options (--kokkos-threads=N, ...), accepted too
 //
@@ -17,6 +19,7 @@
 #include "BundledCases.hpp"
 #include "CaseCommands.hpp"
 #include "CommandLine.hpp"
+#include "CompareCommand.hpp"
 #include "InfoCommand.hpp"
 #include "RenderCommand.hpp"
 
@@ -104,6 +107,17 @@ int main(int argc, char* argv[]) {
                      "Particle disc diameter in metres (default: the initial spacing, from frame 0)");
   render->add_flag("--quiet", render_options.quiet, "Do not print what was written");
 
+  spsph::app::CompareCommandOptions compare_options;
+  auto* compare = app.add_subcommand(
+      "compare", "Compare two runs' output.h5 dataset by dataset (exit 1 where they differ past the tolerance)");
+  compare->add_option("a", compare_options.a, "The first run's output.h5")->required();
+  compare->add_option("b", compare_options.b, "The second run's output.h5")->required();
+  compare->add_option("--rtol", compare_options.rtol,
+                      "Relative tolerance: |a - b| <= atol + rtol x the largest |value| of the dataset in that frame "
+                      "(default: 1e-10)");
+  compare->add_option("--atol", compare_options.atol, "Absolute tolerance, in each dataset's unit (default: 0)");
+  compare->add_flag("--quiet", compare_options.quiet, "Print only the verdict line");
+
   if (const int rc = spsph::app::check_subcommand_word(app, args, std::cerr); rc != 0) return rc;
   try {
     app.parse(static_cast<int>(args.spsph.size()), args.spsph.data());
@@ -119,6 +133,7 @@ int main(int argc, char* argv[]) {
     if (validate->parsed()) return spsph::app::run_validate(validate_options, std::cout, std::cerr);
     if (cases->parsed()) return spsph::app::run_cases(std::cout);
     if (render->parsed()) return spsph::app::run_render(render_options, std::cout, std::cerr);
+    if (compare->parsed()) return spsph::app::run_compare(compare_options, std::cout, std::cerr);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;
