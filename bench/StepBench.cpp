@@ -1,13 +1,16 @@
 // Whole Standard SPH steps (RK4 incl. the neighbour rebuild after the position update) for a 2D
 // Drucker-Prager block under gravity on jittered-free lattices of 1e4, 1e5, 1e6 nodes
 // (h = 1.2 dx, dt at Courant number 0.2). Counter: node_steps_per_s. For reference, the thesis's
-// serial Fortran did about 4.4e4 node-steps/s for Standard SPH (Table 5.4).
+// serial Fortran did about 4.4e4 node-steps/s for Standard SPH (Table 5.4). bytes_per_node: the
+// device memory the solver holds (BenchSupport.hpp).
 
 #include <spsph/core/Lattice.hpp>
 #include <spsph/core/SmoothingKernel.hpp>
 #include <spsph/core/materials/DruckerPrager.hpp>
 #include <spsph/kernels/ReorderByCell.hpp>
 #include <spsph/solver/StandardSphSolver.hpp>
+
+#include "BenchSupport.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -20,6 +23,7 @@ using MS = Exec::memory_space;
 
 void BM_StandardSphStep(benchmark::State& state) {
   constexpr int D = 2;
+  spsph::bench::DeviceMemoryMeter meter;
   const int side = static_cast<int>(std::lround(std::sqrt(static_cast<double>(state.range(0)))));
   const double dx = 0.01;
   spsph::LatticeBlock<D> block;
@@ -44,7 +48,9 @@ void BM_StandardSphStep(benchmark::State& state) {
   spsph::StandardSphSolver<D, spsph::DruckerPrager, spsph::CubicSplineKernel<D>, Exec> solver(
       nodes, soil, spsph::CubicSplineKernel<D>(settings.smoothing_length), settings, spsph::NodeConstraints<D, MS>());
   solver.step();  // warm-up: first-touch of all work arrays
+  meter.stop();
   for (auto _ : state) solver.step();
+  spsph::bench::report_memory(state, meter, static_cast<double>(nodes.size()));
   state.counters["nodes"] = static_cast<double>(nodes.size());
   state.counters["node_steps_per_s"] =
       benchmark::Counter(static_cast<double>(nodes.size()), benchmark::Counter::kIsIterationInvariantRate);
@@ -86,7 +92,7 @@ void BM_StandardSphStagePairLoop(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(nodes.size()), benchmark::Counter::kIsIterationInvariantRate);
 }
 
-BENCHMARK(BM_StandardSphStagePairLoop)->Arg(10000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_StandardSphStep)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_StandardSphStagePairLoop)->Apply(spsph::bench::node_counts)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_StandardSphStep)->Apply(spsph::bench::node_counts)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

@@ -13,8 +13,8 @@
 // velocity, outside ones following their node with the isolated-node adaptation (C), as the case
 // driver sets them up; every step then refreshes weights, gradients and the AV pair cache.
 // Counters: nodes, stress_points, pairs (node->stress-point + stress-point->node + node->node list
-// entries the solver holds), node_steps_per_s. The cost ratio to Standard SPH is
-// time(BM_StressParticleStep) / time(BM_StandardSphStepFixedPositions) at the same node count; the
+// entries the solver holds), node_steps_per_s, bytes_per_node (device memory, BenchSupport.hpp). The cost ratio to
+// Standard SPH is time(BM_StressParticleStep) / time(BM_StandardSphStepFixedPositions) at the same node count; the
 // thesis's serial code paid 2.0x (SP1), 3.45x (SP2) and 5.4x (SP3) (Table 5.4).
 
 #include <spsph/core/Lattice.hpp>
@@ -24,6 +24,8 @@
 #include <spsph/kernels/ReorderByCell.hpp>
 #include <spsph/solver/StandardSphSolver.hpp>
 #include <spsph/solver/StressParticleSolver.hpp>
+
+#include "BenchSupport.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -120,6 +122,7 @@ double stress_particle_pairs(const spsph::NodeSet<D, MS>& nodes, const spsph::St
 
 /// One Stress-Particle step per iteration on the block, positions fixed or moving.
 void run_stress_particle_steps(benchmark::State& state, bool moving) {
+  spsph::bench::DeviceMemoryMeter meter;
   const std::int64_t config = state.range(0);
   const auto block = make_block(state.range(1));
   auto nodes = make_nodes(block);
@@ -143,7 +146,9 @@ void run_stress_particle_steps(benchmark::State& state, bool moving) {
   spsph::StressParticleSolver<D, spsph::DruckerPrager, spsph::CubicSplineKernel<D>, Exec> solver(
       nodes, points, soil, kernel, settings, spsph::NodeConstraints<D, MS>());
   solver.step();  // warm-up: first-touch of all work arrays
+  meter.stop();
   for (auto _ : state) solver.step();
+  spsph::bench::report_memory(state, meter, static_cast<double>(nodes.size()));
   state.SetLabel(configuration_label(config));
   state.counters["nodes"] = static_cast<double>(nodes.size());
   state.counters["stress_points"] = static_cast<double>(points.size());
@@ -158,6 +163,7 @@ void BM_StressParticleStepMoving(benchmark::State& state) { run_stress_particle_
 /// BM_StandardSphStep with positions held fixed (no position update, no neighbour rebuild): the
 /// reference for the Stress-Particle cost ratio.
 void BM_StandardSphStepFixedPositions(benchmark::State& state) {
+  spsph::bench::DeviceMemoryMeter meter;
   const auto block = make_block(state.range(0));
   auto nodes = make_nodes(block);
   const auto soil = make_soil();
@@ -170,7 +176,9 @@ void BM_StandardSphStepFixedPositions(benchmark::State& state) {
   spsph::StandardSphSolver<D, spsph::DruckerPrager, spsph::CubicSplineKernel<D>, Exec> solver(
       nodes, soil, spsph::CubicSplineKernel<D>(settings.smoothing_length), settings, spsph::NodeConstraints<D, MS>());
   solver.step();  // warm-up: first-touch of all work arrays
+  meter.stop();
   for (auto _ : state) solver.step();
+  spsph::bench::report_memory(state, meter, static_cast<double>(nodes.size()));
   state.counters["nodes"] = static_cast<double>(nodes.size());
   state.counters["node_steps_per_s"] =
       benchmark::Counter(static_cast<double>(nodes.size()), benchmark::Counter::kIsIterationInvariantRate);
@@ -179,13 +187,12 @@ void BM_StandardSphStepFixedPositions(benchmark::State& state) {
 
 void stress_particle_args(benchmark::internal::Benchmark* b) {
   for (std::int64_t config : {kSP1, kSP2, kSP3, kIIB, kIIIA})
-    for (std::int64_t n : {10000, 100000, 1000000}) b->Args({config, n});
+    for (std::int64_t n : {10000, 100000, 1000000, 10000000})
+      if (n < 10000000 || spsph::bench::large_sizes()) b->Args({config, n});
 }
 
 BENCHMARK(BM_StandardSphStepFixedPositions)
-    ->Arg(10000)
-    ->Arg(100000)
-    ->Arg(1000000)
+    ->Apply(spsph::bench::node_counts)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_StressParticleStep)

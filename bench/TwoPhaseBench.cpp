@@ -2,8 +2,9 @@
 // with water nodes overlapping it, the soil by Standard SPH or by Stress-Particle SPH (outside IIB,
 // moving), the water by WCSPH, coupled by pore pressure and the linear drag, on lattices of
 // 1e4, 1e5, 1e6 particles in all (half soil nodes, half water nodes; h = 1.2 dx, dt at Courant
-// 0.2 of the soil's sound speed). No walls: the step's own cost. Counter: particles_per_s (soil
-// nodes + water nodes advanced per second; stress-points not counted).
+// 0.2 of the soil's sound speed). No walls: the step's own cost. Counters: particles_per_s (soil
+// nodes + water nodes advanced per second; stress-points not counted) and bytes_per_node (device
+// memory per particle, BenchSupport.hpp).
 //   ./build/openmp/bench/spsph-bench --benchmark_filter=TwoPhase
 
 #include <spsph/core/Lattice.hpp>
@@ -16,6 +17,8 @@
 #include <spsph/solver/StandardSphPhase.hpp>
 #include <spsph/solver/StressParticlePhase.hpp>
 #include <spsph/solver/WaterPhase.hpp>
+
+#include "BenchSupport.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -62,7 +65,8 @@ void common_settings(Settings& s, double dt) {
 }
 
 template <class Soil>
-void run_two_phase_steps(benchmark::State& state, Soil soil, const spsph::NodeSet<D, MS>& soil_nodes, double dt) {
+void run_two_phase_steps(benchmark::State& state, spsph::bench::DeviceMemoryMeter& meter, Soil soil,
+                         const spsph::NodeSet<D, MS>& soil_nodes, double dt) {
   auto water_nodes = block_nodes(state.range(0) / 2, kWater);
   {  // m = phi_w rho_w V0 where soil is (the whole block here)
     const auto m = water_nodes.mass;
@@ -85,23 +89,28 @@ void run_two_phase_steps(benchmark::State& state, Soil soil, const spsph::NodeSe
   spsph::PhaseSimulation<D, Exec, std::tuple<Soil, Water>, std::tuple<Coupling>> simulation(
       dt, std::move(soil), Water(water_nodes, kernel, ws), Coupling(kernel, cs));
   simulation.step();  // warm-up
+  meter.stop();
   for (auto _ : state) simulation.step();
   const double particles = static_cast<double>(soil_nodes.size() + water_nodes.size());
+  spsph::bench::report_memory(state, meter, particles);
   state.counters["particles"] = particles;
   state.counters["particles_per_s"] = benchmark::Counter(particles, benchmark::Counter::kIsIterationInvariantRate);
 }
 
 void BM_TwoPhaseStepStandardSph(benchmark::State& state) {
+  spsph::bench::DeviceMemoryMeter meter;
   const auto soil_nodes = block_nodes(state.range(0) / 2, kPhi * kGrain);
   const auto material = grit();
   spsph::StandardSphSettings<D> settings;
   common_settings(settings, 0.2 * 1.2 * kDx / material.elastic.sound_speed(kPhi * kGrain));
   using Soil = spsph::StandardSphPhase<D, spsph::DruckerPrager, Kernel, Exec>;
-  run_two_phase_steps(state, Soil(soil_nodes, material, Kernel(1.2 * kDx), settings, spsph::NodeConstraints<D, MS>()),
+  run_two_phase_steps(state, meter,
+                      Soil(soil_nodes, material, Kernel(1.2 * kDx), settings, spsph::NodeConstraints<D, MS>()),
                       soil_nodes, settings.dt);
 }
 
 void BM_TwoPhaseStepStressParticleIIB(benchmark::State& state) {
+  spsph::bench::DeviceMemoryMeter meter;
   const auto soil_nodes = block_nodes(state.range(0) / 2, kPhi * kGrain);
   const auto points = spsph::make_outside_stress_points<D, MS>(soil_nodes, kDx, spsph::OutsideConfiguration::IIB);
   const auto material = grit();
@@ -110,22 +119,15 @@ void BM_TwoPhaseStepStressParticleIIB(benchmark::State& state) {
   settings.point_motion = spsph::StressPointMotion::FollowNode;
   settings.adaptation.isolated = true;
   using Soil = spsph::StressParticlePhase<D, spsph::DruckerPrager, Kernel, Exec>;
-  run_two_phase_steps(state,
+  run_two_phase_steps(state, meter,
                       Soil(soil_nodes, points, material, Kernel(1.2 * kDx), settings, spsph::NodeConstraints<D, MS>()),
                       soil_nodes, settings.dt);
 }
 
 }  // namespace
 
-BENCHMARK(BM_TwoPhaseStepStandardSph)
-    ->Arg(10000)
-    ->Arg(100000)
-    ->Arg(1000000)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+BENCHMARK(BM_TwoPhaseStepStandardSph)->Apply(spsph::bench::node_counts)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TwoPhaseStepStressParticleIIB)
-    ->Arg(10000)
-    ->Arg(100000)
-    ->Arg(1000000)
+    ->Apply(spsph::bench::node_counts)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();

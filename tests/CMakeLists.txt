@@ -121,6 +121,12 @@ add_test(NAME app.compare_outputs
          COMMAND ${CMAKE_COMMAND} -DSPSPH=$<TARGET_FILE:spsph> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/compare_out
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_compare.cmake)
 set_tests_properties(app.compare_outputs PROPERTIES LABELS app)
+# ci/device-check.sh (the one-shot GPU check): without a GPU it says so and runs nothing; its
+# --stand-in mode runs the whole logic on the OpenMP build. Skipped where a GPU is.
+add_test(NAME app.device_check_without_gpu
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_device_check.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/device_check_out)
+set_tests_properties(app.device_check_without_gpu PROPERTIES LABELS app SKIP_RETURN_CODE 77 TIMEOUT 300)
 # ParaView reads output.xmf: each set one block whose name holds at every time step, ExtractBlock by
 # name non-empty at the last one, named stress/vector components, geometry and values as in
 # output.h5. Skipped (exit 77) without pvpython/xvfb-run (ci/bootstrap.sh --with-paraview).

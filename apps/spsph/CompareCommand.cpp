@@ -93,7 +93,7 @@ int compare(const CompareCommandOptions& o, std::ostream& out) {
     if (!in_a.count(f)) only.push_back("frame " + f + " only in " + o.b);
 
   std::map<std::string, DatasetDifference> report;
-  DatasetDifference& times = report["(frame time)"];
+  DatasetDifference& times = report["(frame_time)"];
   for (const auto& frame : frames_a) {
     if (!in_b.count(frame)) continue;
     const std::string group = "/frames/" + frame;
