@@ -17,12 +17,16 @@ foreach(source ${spsph_test_sources})
   # PRE_TEST: listing the tests runs the binary, which a CUDA build cannot do without a GPU.
   # Whole-case runs (bundled cases, slopes, collapses; seconds to minutes each) are `regression`,
   # everything else `unit`: `ctest -L unit` is the fast loop.
+  # Whole-case tests get 30 min each (a collapse test runs three 2.5 s collapses: 3-5 min on a
+  # quiet 2-core machine, over 10 min on a loaded one), not ci/test.sh's default of 10.
   if(name IN_LIST spsph_whole_case_tests)
     set(label regression)
+    set(timeout 1800)
   else()
     set(label unit)
+    set(timeout 600)
   endif()
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS ${label})
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS ${label} TIMEOUT ${timeout})
 endforeach()
 # TestParticleRender reads the PNG files back with cairo's own reader.
 find_package(PkgConfig REQUIRED)
@@ -121,6 +125,11 @@ add_test(NAME app.compare_outputs
          COMMAND ${CMAKE_COMMAND} -DSPSPH=$<TARGET_FILE:spsph> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/compare_out
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_compare.cmake)
 set_tests_properties(app.compare_outputs PROPERTIES LABELS app)
+# `spsph run --timers`: the per-kernel table of the stepping loop, shares adding up to 100 %.
+add_test(NAME app.run_timers
+         COMMAND ${CMAKE_COMMAND} -DSPSPH=$<TARGET_FILE:spsph> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/timers_out
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_timers.cmake)
+set_tests_properties(app.run_timers PROPERTIES LABELS app)
 # ci/device-check.sh (the one-shot GPU check): without a GPU it says so and runs nothing; its
 # --stand-in mode runs the whole logic on the OpenMP build. Skipped where a GPU is.
 add_test(NAME app.device_check_without_gpu
@@ -171,7 +180,7 @@ if(SPSPH_H5DUMP AND NOT SPSPH_BACKEND STREQUAL "Cuda")
   add_test(NAME regression.golden_runs
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/check_golden.sh $<TARGET_FILE:spsph>
                    ${CMAKE_CURRENT_BINARY_DIR}/golden_runs)
-  set_tests_properties(regression.golden_runs PROPERTIES LABELS regression TIMEOUT 900)
+  set_tests_properties(regression.golden_runs PROPERTIES LABELS regression TIMEOUT 1500)
 endif()
 
 # The water phase (thesis Chapter 8) on whole cases: still water stays hydrostatic, and the water

@@ -195,6 +195,7 @@ int run_run(const RunCommandOptions& options, std::ostream& out, std::ostream& e
   run.overwrite = options.overwrite;
   run.log = options.quiet ? nullptr : &out;
   run.live_progress = !options.quiet && isatty(STDOUT_FILENO);
+  run.kernel_timers = options.timers ? &out : nullptr;
   try {
     io::CaseConfig config;
     if (options.restart.empty()) {

@@ -18,6 +18,7 @@ struct RunCommandOptions {
   std::optional<double> checkpoint_every;  // --checkpoint-every T [s]
   std::string restart;                     // --restart OUT/checkpoint.h5
   bool overwrite = false;                  // --overwrite
+  bool timers = false;                     // --timers: per-kernel wall time of the stepping loop
 };
 
 int run_run(const RunCommandOptions& options, std::ostream& out, std::ostream& err);

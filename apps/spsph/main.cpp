@@ -2,7 +2,7 @@
 //
 //   spsph info [--json]                      versions, Kokkos backends, threads, build type
 //   spsph run [CASE] [--out DIR] [--end-time T] [--max-steps N] [--set key=value]... [--threads N] [--quiet]
-//             [--checkpoint-every T] [--restart OUT/checkpoint.h5] [--overwrite]
+//             [--checkpoint-every T] [--restart OUT/checkpoint.h5] [--overwrite] [--timers]
 //   spsph validate CASE [--set key=value]... check a case without running it
 //   spsph cases                              list the bundled cases
 //   spsph render OUTPUT.h5 [--frame N|last] [--set S] [--field F] [--out FILE.png] ...
@@ -77,6 +77,8 @@ int main(int argc, char* argv[]) {
   run->add_option("--restart", run_options.restart,
                   "Continue the run of this checkpoint.h5 (the case stored in it, or CASE if it is the same)");
   run->add_flag("--overwrite", run_options.overwrite, "Replace a previous run's output in the output directory");
+  run->add_flag("--timers", run_options.timers,
+                "Time the stepping loop kernel by kernel (Kokkos profiling hooks) and print where the time went");
 
   spsph::app::RunCommandOptions validate_options;
   auto* validate = app.add_subcommand("validate", "Check a case file without running it");

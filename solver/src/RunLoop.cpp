@@ -9,6 +9,7 @@
 #include <spsph/core/ParallelSettings.hpp>
 #include <spsph/io/CheckpointFile.hpp>
 #include <spsph/io/Names.hpp>
+#include <spsph/solver/KernelTimers.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -197,6 +198,8 @@ RunResult run(const io::CaseConfig& config, const RunOptions& options) {
   RunResult result;
   ProgressReporter progress(options.log, options.live_progress, simulation->steps(), total_steps,
                             simulation->phase_output(0).node_fields().size());
+  std::optional<KernelTimers> timers;  // the stepping loop only, not the set-up
+  if (options.kernel_timers) timers.emplace();
   const auto start = std::chrono::steady_clock::now();
   const long first_step = simulation->steps();
   while (simulation->steps() < total_steps) {
@@ -228,6 +231,10 @@ RunResult run(const io::CaseConfig& config, const RunOptions& options) {
   }
   progress.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (timers) {
+    timers->stop();
+    timers->report(*options.kernel_timers, simulation->steps() - first_step);
+  }
   if (result.status != RunStatus::Diverged) {
     // The checkpoint comes before the closing frame, which a restart does not keep.
     const bool checkpoint_now = result.status == RunStatus::Interrupted || loop.checkpoints();

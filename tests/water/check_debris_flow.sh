@@ -6,9 +6,9 @@
 #        checkpoint, with the quadratic drag of its case and with --set coupling.drag=linear;
 #        check_debris_flow.py on each, (b) against (a): the drag keeps the fronts together; and
 #        (b) unbroken, bitwise equal to (b) restarted.
-#   sp:  the same with the Stress-Particle SPH soil (outside IIB): (a) from t = 0, (b) settled and
-#        restarted with both drag laws, (b) against (a). (b)'s phi_s evolves on the nodes and each
-#        stress-point carries its node's.
+#   sp:  the same with the Stress-Particle SPH soil (outside IIB), (b) with its case's quadratic drag
+#        only: (a) from t = 0, (b) settled and restarted, (b) against (a). (b)'s phi_s evolves on the
+#        nodes and each stress-point carries its node's.
 # One OpenMP thread: at these sizes (under 1000 particles) a second thread only waits.
 set -eu
 spsph=$1 cases=$2 out=$3 which=${4:-std}
@@ -34,8 +34,10 @@ run a "$cases/debris_flow_coarse_a$suffix.toml"
 "$python" "$here/check_debris_flow.py" "$out/a" "${geometry[@]}"
 run b_settled "$cases/debris_flow_coarse_b$suffix.toml" --end-time 2.0
 run b --restart "$out/b_settled/checkpoint.h5"
-run b_linear --restart "$out/b_settled/checkpoint.h5" --set coupling.drag=linear
-for b in b b_linear; do
+variants="b b_linear"
+[ "$which" = sp ] && variants=b  # the linear law's restart is the Standard SPH soil's check
+[ "$which" = sp ] || run b_linear --restart "$out/b_settled/checkpoint.h5" --set coupling.drag=linear
+for b in $variants; do
   echo "== $b"
   "$python" "$here/check_debris_flow.py" "$out/$b" "${geometry[@]}" --compare "$out/a" --closer-than-compared
 done

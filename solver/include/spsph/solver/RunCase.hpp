@@ -52,6 +52,7 @@ struct RunOptions {
   CaseText case_text;                            // stored in checkpoints
   std::ostream* log = nullptr;                   // progress and messages (nullptr: silent)
   bool live_progress = false;                    // a single refreshed line (terminals) instead of log lines
+  std::ostream* kernel_timers = nullptr;         // time the stepping loop kernel by kernel, report here
 };
 
 enum class RunStatus { Completed, Interrupted, Diverged };
