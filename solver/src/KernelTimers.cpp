@@ -22,7 +22,7 @@ struct TimerState {
   std::unordered_map<std::uint64_t, std::pair<std::size_t, Clock::time_point>> running;  // id -> entry, start
   std::uint64_t next_id = 1;
   std::pair<std::size_t, Clock::time_point> copy;  // deep copies do not nest and carry no id
-  bool copying = false;                            // fences inside a deep copy are its own time
+  bool copying = false;                            // a deep copy is under way
 };
 
 TimerState& state() {
@@ -59,7 +59,10 @@ void end(std::uint64_t id) {
 void begin_kernel(const char* name, const uint32_t, uint64_t* id) { begin(name ? name : "(unnamed)", id); }
 void end_kernel(uint64_t id) { end(id); }
 void begin_fence(const char* name, const uint32_t, uint64_t* id) {
-  if (state().copying) {
+  const auto& s = state();
+  // Kokkos fences around every kernel while hooks are set, and inside deep copies: those fences
+  // are part of the kernel's or the copy's interval, not time of their own.
+  if (s.copying || !s.running.empty()) {
     *id = 0;  // never running: its end is ignored
     return;
   }

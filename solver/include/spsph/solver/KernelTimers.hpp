@@ -1,10 +1,12 @@
 #pragma once
 // Where a run's time goes, kernel by kernel (`spsph run --timers`): wall time of every named
 // Kokkos parallel_for / reduce / scan, deep copy and fence, through Kokkos's profiling hooks, summed
-// per name. The hooks are called on the launching thread around each kernel; the OpenMP and Serial
-// backends run kernels synchronously, so each interval is the kernel's own time. (On CUDA a launch
-// returns at once: the time lands on the next fence or deep copy. Set CUDA_LAUNCH_BLOCKING=1 for a
-// per-kernel figure there.) One KernelTimers at a time; with none alive Kokkos runs without hooks.
+// per name. The hooks are called on the launching thread around each kernel. While hooks are set,
+// Kokkos (3.4 and later, by its default tool settings) fences before each kernel's begin and end
+// hooks, so on CUDA too an interval is the kernel's run time (at the price of a fence per launch);
+// on OpenMP and Serial kernels are synchronous anyway. Fences inside a kernel's or a deep copy's
+// interval are not counted twice. One KernelTimers at a time; with none alive Kokkos runs without
+// hooks.
 
 #include <cstdint>
 #include <ostream>
