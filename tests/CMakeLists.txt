@@ -77,6 +77,7 @@ foreach(bad unknown_key:material.youngs_modulus missing_dx:dx zero_dx:dx negativ
             end_time_huge:time.end_time gravity_huge:gravity.acceleration probe_far:probe[0].point
             block_huge:block[0].count deep_nesting:deep_nesting.toml:45 wall_far:wall[0].points[2]
             coupling_missing_phase:coupling.water solid_fraction_one:coupling.solid_fraction
+            solid_fraction_zero:coupling.solid_fraction
             water_phase_soil_material:material.model drag_without_reynolds:coupling.particle_reynolds
             probe_unknown_phase:probe[0].phase drag_start_negative:coupling.drag_start_time
             flow_window_reversed:output.flow_window top_surface_backwards:block[0].top_surface)

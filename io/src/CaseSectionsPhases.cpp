@@ -62,8 +62,9 @@ CouplingConfig read_coupling(Reader& r, const toml::table& root, const std::vect
 
 void check_coupling(const CaseConfig& c, const Checker& check) {
   const CouplingConfig& k = c.coupling;
-  if (!(k.solid_fraction >= 0 && k.solid_fraction < 1))
-    check.fail("coupling.solid_fraction", "must be in [0, 1), got " + fmt(k.solid_fraction));
+  // phi_s = 0 would leave the soil nodes massless (rho^(s) = phi_s rho_s): a soil phase needs soil.
+  if (!(k.solid_fraction > 0 && k.solid_fraction < 1))
+    check.fail("coupling.solid_fraction", "must be in (0, 1), got " + fmt(k.solid_fraction));
   if (k.soil == k.water) check.fail("coupling.water", "names the same phase as coupling.soil");
   if (k.drag != DragLawChoice::None) {
     check.positive("coupling.terminal_velocity", k.terminal_velocity);

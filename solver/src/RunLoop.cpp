@@ -203,12 +203,22 @@ RunResult run(const io::CaseConfig& config, const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const long first_step = simulation->steps();
   while (simulation->steps() < total_steps) {
-    simulation->step();
-    const double time = simulation->time();
+    std::string step_failure;  // what a step threw on a state that had diverged within it
+    try {
+      simulation->step();
+    } catch (const std::exception& e) {
+      // E.g. a cell grid over positions near 1e308 after a blow-up: that is a divergence (exit 3),
+      // not a failure of the run. A step that throws on a sound state is one (exit 1).
+      if (!find_divergence<Dim>(*simulation)) throw;
+      step_failure = e.what();
+    }
+    const long step = simulation->steps() + (step_failure.empty() ? 0 : 1);
+    const double time = step_failure.empty() ? simulation->time() : simulation->time() + dt;
     if (const auto bad = find_divergence<Dim>(*simulation)) {
       std::ostringstream problem;
-      problem << "step " << simulation->steps() << " (t = " << time << " s): " << bad->what
-              << "; the last good frame is step " << loop.last_frame_step;
+      problem << "step " << step << " (t = " << time << " s): " << bad->what;
+      if (!step_failure.empty()) problem << " (the step stopped: " << step_failure << ")";
+      problem << "; the last good frame is step " << loop.last_frame_step;
       result.status = RunStatus::Diverged, result.problem = problem.str();
       break;
     }

@@ -150,6 +150,14 @@ case "$scenario" in
     h5dump -d "$(h5ls -r blown/output.h5 | awk '/position/ {print $1}' | tail -1)" blown/output.h5 > frame.txt
     ! grep -qi 'nan\|inf' frame.txt || fail "the last frame holds NaN/inf"
     echo "10 x dt: $(cat cmd.err)"
+    # A blow-up within a step (water with c0 = 1e-9 m/s: positions near 1e308 before the step
+    # ends, where the coupling's cell grid refuses them) is a divergence as well, not a failure.
+    expect_rc 3 "$spsph" run debris_flow_coarse_a --set 'phase[1].material.sound_speed=1e-9' --max-steps 3 \
+      --out blown_within --quiet
+    grep -q "the step stopped" cmd.err || fail "no word of the failed step: $(cat cmd.err)"
+    no_partials blown_within
+    [ "$(status_of blown_within)" = diverged ] || fail "summary status is '$(status_of blown_within)'"
+    echo "within a step: $(cat cmd.err)"
     ;;
   busy_directory)
     "$spsph" run slope_viscoplastic_std --out busy --quiet > busy.log 2>&1 &
