@@ -148,10 +148,7 @@ int compare(const CompareCommandOptions& o, std::ostream& out) {
 int run_compare(const CompareCommandOptions& options, std::ostream& out, std::ostream& err) {
   try {
     return compare(options, out);
-  } catch (const Hdf5InputError& e) {
-    err << "error: " << e.what() << "\n";
-    return exit_bad_input;
-  } catch (const std::exception& e) {
+  } catch (const std::exception& e) {  // Hdf5InputError, and a file HDF5 cannot read
     err << "error: " << e.what() << "\n";
     return exit_bad_input;
   }
