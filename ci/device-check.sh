@@ -5,7 +5,7 @@
 #                      [--stand-in]
 #
 # 1. finds the GPU (nvidia-smi); without one it says so and exits 77, unless --stand-in;
-# 2. checks the CUDA build (default build/cuda, from ci/cuda-check.sh on a machine with nvcc, carried
+# 2. checks the CUDA build (default build/cuda, from ci/cuda-check.sh --all on a machine with nvcc, carried
 #    to the GPU machine with build/openmp) and its shared libraries;
 # 3. runs the unit-test binaries of the CUDA build (every backend it has, CUDA included);
 # 4. runs every bundled case (or --cases) for N steps (default 20) with the CUDA build and with the
@@ -90,6 +90,7 @@ for t in "$cuda_build"/tests/Test*; do
     fail "unit tests $name (log: $out/unit_$name.log)"
   fi
 done
+[ $tests_run -gt 0 ] || fail "no unit-test binaries in $cuda_build/tests: build them with ci/cuda-check.sh --all"
 
 # --- 4. bundled cases, device against OpenMP ---------------------------------------------------------
 say "== bundled cases, $steps steps, device against OpenMP (spsph compare --rtol 1e-10)"

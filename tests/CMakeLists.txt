@@ -15,12 +15,13 @@ foreach(source ${spsph_test_sources})
   target_compile_definitions(${name} PRIVATE SPSPH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                              SPSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # PRE_TEST: listing the tests runs the binary, which a CUDA build cannot do without a GPU.
-  # Whole-case runs (bundled cases, slopes, collapses; seconds to minutes each) are `regression`,
-  # everything else `unit`: `ctest -L unit` is the fast loop.
+  # Whole-case runs (bundled cases, slopes, collapses; seconds to minutes each) are `case`,
+  # everything else `unit`: `ctest -L unit` is the fast loop. ci/test.sh leaves `case` out unless
+  # asked (--with-cases): the whole-case runs take longer than CI's time limit allows.
   # Whole-case tests get 30 min each (a collapse test runs three 2.5 s collapses: 3-5 min on a
   # quiet 2-core machine, over 10 min on a loaded one), not ci/test.sh's default of 10.
   if(name IN_LIST spsph_whole_case_tests)
-    set(label regression)
+    set(label case)
     set(timeout 1800)
   else()
     set(label unit)
@@ -181,7 +182,7 @@ if(SPSPH_H5DUMP AND NOT SPSPH_BACKEND STREQUAL "Cuda")
   add_test(NAME regression.golden_runs
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/check_golden.sh $<TARGET_FILE:spsph>
                    ${CMAKE_CURRENT_BINARY_DIR}/golden_runs)
-  set_tests_properties(regression.golden_runs PROPERTIES LABELS regression TIMEOUT 1500)
+  set_tests_properties(regression.golden_runs PROPERTIES LABELS "regression;golden" TIMEOUT 1500)
 endif()
 
 # The water phase (thesis Chapter 8) on whole cases: still water stays hydrostatic, and the water
@@ -190,12 +191,12 @@ add_test(NAME water.hydrostatic_tank
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/water/run_case_check.sh $<TARGET_FILE:spsph>
                  ${PROJECT_SOURCE_DIR}/cases/water_tank_hydrostatic.toml ${CMAKE_CURRENT_BINARY_DIR}/water_tank_out
                  ${CMAKE_CURRENT_SOURCE_DIR}/water/check_hydrostatic.py)
-set_tests_properties(water.hydrostatic_tank PROPERTIES LABELS "regression;water" SKIP_RETURN_CODE 77 TIMEOUT 900)
+set_tests_properties(water.hydrostatic_tank PROPERTIES LABELS "case;water" SKIP_RETURN_CODE 77 TIMEOUT 900)
 add_test(NAME water.column_vs_martin_moyce
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/water/run_case_check.sh $<TARGET_FILE:spsph>
                  ${PROJECT_SOURCE_DIR}/cases/water_column_coarse.toml ${CMAKE_CURRENT_BINARY_DIR}/water_column_out
                  ${CMAKE_CURRENT_SOURCE_DIR}/water/check_water_column.py --dx 0.04)
-set_tests_properties(water.column_vs_martin_moyce PROPERTIES LABELS "regression;water" SKIP_RETURN_CODE 77 TIMEOUT 900)
+set_tests_properties(water.column_vs_martin_moyce PROPERTIES LABELS "case;water" SKIP_RETURN_CODE 77 TIMEOUT 900)
 # Two-phase (soil + water, Chapter 8): the submerged elastic soil against Eqs. (8.57)-(8.58). The soil
 # by Stress-Particle SPH (outside IIB) at the thesis's dx = 0.2 m (p_w, and both profiles' slopes
 # within 3 %); by Standard SPH on the coarse CI version (p_w asserted, sigma'_yy reported: the
@@ -209,13 +210,13 @@ add_test(NAME water.submerged_soil_coarse_std
                  ${PROJECT_SOURCE_DIR}/cases/submerged_soil_coarse_std.toml
                  ${CMAKE_CURRENT_BINARY_DIR}/submerged_soil_coarse_std_out
                  ${CMAKE_CURRENT_SOURCE_DIR}/water/check_submerged_soil.py --dx 0.5 --report-sigma-only)
-set_tests_properties(water.submerged_soil water.submerged_soil_coarse_std PROPERTIES LABELS "regression;water"
+set_tests_properties(water.submerged_soil water.submerged_soil_coarse_std PROPERTIES LABELS "case;water"
                      SKIP_RETURN_CODE 77 TIMEOUT 1200)
 # A removable wall (the debris flow's lock gate): water held behind it, released when it goes.
 add_test(NAME water.gate_holds_then_releases
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/water/check_gate.sh $<TARGET_FILE:spsph>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/water/water_column_gate.toml ${CMAKE_CURRENT_BINARY_DIR}/water_gate_out)
-set_tests_properties(water.gate_holds_then_releases PROPERTIES LABELS "regression;water" TIMEOUT 600)
+set_tests_properties(water.gate_holds_then_releases PROPERTIES LABELS "case;water" TIMEOUT 600)
 # The debris flow on the 31 degree flume (thesis Section 8.5.3), coarse: settled behind the gate
 # (hydrostatic p_w under the tilted gravity, at rest), then released (walls hold, no soil node
 # faster than free fall); variant (b) restarted from its settled checkpoint with both drag laws;
@@ -226,5 +227,5 @@ add_test(NAME water.debris_flow_coarse
 add_test(NAME water.debris_flow_coarse_sp
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/water/check_debris_flow.sh $<TARGET_FILE:spsph> ${PROJECT_SOURCE_DIR}/cases
                  ${CMAKE_CURRENT_BINARY_DIR}/debris_flow_sp_out sp)
-set_tests_properties(water.debris_flow_coarse water.debris_flow_coarse_sp PROPERTIES LABELS "regression;water"
+set_tests_properties(water.debris_flow_coarse water.debris_flow_coarse_sp PROPERTIES LABELS "case;water"
                      SKIP_RETURN_CODE 77 TIMEOUT 2400)
