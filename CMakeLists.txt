@@ -35,6 +35,7 @@ if(NOT Kokkos_ENABLE_${_spsph_backend_upper})
   message(FATAL_ERROR "SPSPH_BACKEND='${SPSPH_BACKEND}' but the Kokkos at '${Kokkos_DIR}' does not enable it")
 endif()
 message(STATUS "spsph: Kokkos ${Kokkos_VERSION} from ${Kokkos_DIR}; running on ${SPSPH_BACKEND}")
+include(cmake/KokkosViewProbe.cmake)
 
 # Warnings (and sanitizers) for spsph's own code only; not exported to consumers.
 add_library(spsph_warnings INTERFACE)
