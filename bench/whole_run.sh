@@ -35,16 +35,16 @@ done
 export OMP_NUM_THREADS=${OMP_NUM_THREADS:-2} OMP_PROC_BIND=${OMP_PROC_BIND:-false}
 mkdir -p "$out"
 report=$out/report.txt
-inside=(--set material.cohesion=5000.0)  # collapse_noncohesive_inside: the same nodes, node-centred
+cohesive=(--set material.cohesion=5000.0)  # collapse_noncohesive_inside made cohesive: the same nodes, node-centred
 
 # method | case | overrides | thesis hours (Table 5.4, without XSPH; - where the thesis has none) | target s
 run_one() {
   local m=$1 case overrides=() hours target
   case "$m" in
     std) case=collapse_cohesive hours=5.3 target=190 ;;
-    sp1) case=collapse_noncohesive_inside hours=10.6 target=380 overrides=("${inside[@]}" --set stress_points.configuration=SP1) ;;
-    sp2) case=collapse_noncohesive_inside hours=18.3 target=660 overrides=("${inside[@]}" --set stress_points.configuration=SP2) ;;
-    sp3) case=collapse_noncohesive_inside hours=28.5 target=1030 overrides=("${inside[@]}" --set stress_points.configuration=SP3) ;;
+    sp1) case=collapse_noncohesive_inside hours=10.6 target=380 overrides=("${cohesive[@]}" --set stress_points.configuration=SP1) ;;
+    sp2) case=collapse_noncohesive_inside hours=18.3 target=660 overrides=("${cohesive[@]}" --set stress_points.configuration=SP2) ;;
+    sp3) case=collapse_noncohesive_inside hours=28.5 target=1030 overrides=("${cohesive[@]}" --set stress_points.configuration=SP3) ;;
     iib) case=collapse_cohesive_sp hours=- target=2xstd ;;
     *) echo "whole_run.sh: unknown method '$m' (expected std, sp1, sp2, sp3 or iib)" >&2; exit 2 ;;
   esac

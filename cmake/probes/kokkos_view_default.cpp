@@ -1,6 +1,6 @@
 // Configure-time probe (cmake/KokkosViewProbe.cmake): a default-constructed View must be empty and
-// take an assignment. GCC 12 miscompiles the default constructor of Kokkos 4.7 / 5's mdspan-based
-// View (its [[no_unique_address]] members): the tracker comes out zeroed instead of "untracked", and
+// take an assignment. GCC 12.2 miscompiles the default constructor of Kokkos develop's (4.6.99) mdspan-
+// based View (its [[no_unique_address]] members): the tracker comes out zeroed instead of "untracked", and
 // the first assignment into it decrements a null allocation record (segfault).
 #include <Kokkos_Core.hpp>
 
