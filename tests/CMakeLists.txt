@@ -81,7 +81,8 @@ foreach(bad unknown_key:material.youngs_modulus missing_dx:dx zero_dx:dx negativ
             solid_fraction_zero:coupling.solid_fraction
             water_phase_soil_material:material.model drag_without_reynolds:coupling.particle_reynolds
             probe_unknown_phase:probe[0].phase drag_start_negative:coupling.drag_start_time
-            flow_window_reversed:output.flow_window top_surface_backwards:block[0].top_surface)
+            flow_window_reversed:output.flow_window top_surface_backwards:block[0].top_surface
+            annulus_inverted:block[0].annulus.outer_radius)
   string(REPLACE ":" ";" parts "${bad}")
   list(GET parts 0 name)
   list(SUBLIST parts 1 -1 key_parts)

@@ -125,14 +125,17 @@ std::pair<io::CaseConfig, CaseText> restart_case(const RunCommandOptions& option
 
 std::string describe(const io::CaseConfig& c) {
   std::size_t nodes = 0;
+  bool clipped = false;  // a top_surface or annulus keeps only part of a block's lattice
   for (const auto& b : c.blocks) {
     std::size_t n = 1;
     for (int d = 0; d < c.dim; ++d) n *= static_cast<std::size_t>(b.count[d]);
     nodes += n;
+    clipped = clipped || b.has_top_surface || b.has_annulus;
   }
   std::ostringstream s;
-  s << c.dim << "D, " << nodes << " nodes, dx = " << c.dx << " m, " << io::to_string(c.material.model) << ", "
-    << io::to_string(c.method.method) << ", end time " << c.time.end_time << " s";
+  s << c.dim << "D, " << (clipped ? "at most " : "") << nodes << " nodes" << (clipped ? " (clipped blocks)" : "")
+    << ", dx = " << c.dx << " m, " << io::to_string(c.material.model) << ", " << io::to_string(c.method.method)
+    << ", end time " << c.time.end_time << " s";
   return s.str();
 }
 

@@ -67,7 +67,7 @@ void check_selector(const Selector& sel, const std::string& prefix, int dim, con
 // Blocks
 
 BlockConfig read_block(Reader& r, const toml::table& t, const std::string& prefix, int dim, std::size_t index) {
-  Section s(r, t, prefix, {"name", "origin", "count", "placement", "face_volume_fractions", "top_surface"});
+  Section s(r, t, prefix, {"name", "origin", "count", "placement", "face_volume_fractions", "top_surface", "annulus"});
   BlockConfig b;
   b.name = s.string("name").value_or("block" + std::to_string(index));
   b.origin = s.required_vector("origin", dim);
@@ -84,6 +84,20 @@ BlockConfig read_block(Reader& r, const toml::table& t, const std::string& prefi
       s.fail("top_surface", "the second point must lie to the right of the first (x1 > x0)");
     b.has_top_surface = true;
     b.top_surface = {(*line)[0], (*line)[1]};
+  }
+  if (const toml::table* ring = s.table("annulus")) {
+    if (dim < 2) s.fail("annulus", "is for 2D and 3D cases only (dim = " + std::to_string(dim) + ")");
+    Section a(r, *ring, s.key("annulus"), {"centre", "inner_radius", "outer_radius"});
+    b.has_annulus = true;
+    b.annulus_centre = a.required_vector("centre", dim);
+    b.annulus_inner_radius = a.number("inner_radius", 0.0);
+    b.annulus_outer_radius = a.required_number("outer_radius");
+    const Checker check = r.checker();
+    check.non_negative(a.key("inner_radius"), b.annulus_inner_radius);
+    check.positive(a.key("outer_radius"), b.annulus_outer_radius);
+    if (!(b.annulus_outer_radius > b.annulus_inner_radius))
+      a.fail("outer_radius", "must be greater than inner_radius (" + fmt(b.annulus_inner_radius) + " m), got " +
+                                 fmt(b.annulus_outer_radius) + " m");
   }
   return b;
 }

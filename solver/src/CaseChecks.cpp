@@ -91,9 +91,10 @@ void check_case_supported(const io::CaseConfig& config) {
       config.stress_points.approach != io::StressPointApproach::Inside)
     return;
   for (std::size_t b = 0; b < config.blocks.size(); ++b) {
-    if (config.blocks[b].has_top_surface)
+    if (config.blocks[b].has_top_surface || config.blocks[b].has_annulus)
       throw CaseSetupError(config.source + ": block[" + std::to_string(b) +
-                           "].top_surface: the inside approach fills the block's whole lattice with stress-point "
+                           (config.blocks[b].has_top_surface ? "].top_surface" : "].annulus") +
+                           ": the inside approach fills the block's whole lattice with stress-point "
                            "quads; clip blocks only with the outside approach or Standard SPH");
     if (config.blocks[b].placement != io::Placement::NodeCentred)
       throw CaseSetupError(config.source + ": block[" + std::to_string(b) +

@@ -48,7 +48,9 @@ NodeSet<Dim, Kokkos::HostSpace> build_nodes(const io::CaseConfig& config) {
     fill_lattice_block(lattice, offset, block);
     offset += block.size();
   }
-  // Blocks with a top_surface keep the nodes on or below the line through its two points.
+  // Blocks with a top_surface keep the nodes on or below the line through its two points; blocks
+  // with an annulus the nodes at a distance r from its centre with inner <= r < outer (the ring
+  // of PySPH's rings example keeps r_i^2 <= d^2 < r_o^2 the same way).
   std::vector<std::size_t> kept;
   kept.reserve(total);
   offset = 0;
@@ -65,11 +67,22 @@ NodeSet<Dim, Kokkos::HostSpace> build_nodes(const io::CaseConfig& config) {
           keep = y <= surface + 1e-9 * config.dx;
         }
       }
+      if (bc.has_annulus) {
+        Real d2 = 0;
+        for (int d = 0; d < Dim; ++d) {
+          const Real e = lattice.position(i, d) - bc.annulus_centre[d];
+          d2 += e * e;
+        }
+        keep = keep && bc.annulus_inner_radius * bc.annulus_inner_radius <= d2 &&
+               d2 < bc.annulus_outer_radius * bc.annulus_outer_radius;
+      }
       if (keep) kept.push_back(i);
     }
     offset += blocks[b].size();
   }
-  if (kept.empty()) throw CaseSetupError(config.source + ": block.top_surface: every node of the blocks lies above it");
+  if (kept.empty())
+    throw CaseSetupError(config.source +
+                         ": block.top_surface / block.annulus: every node of the blocks lies outside them");
   total = kept.size();
   NodeSet<Dim, Kokkos::HostSpace> nodes(total);
   for (std::size_t j = 0; j < total; ++j) {

@@ -32,6 +32,13 @@ struct BlockConfig {
   // flow's reservoir behind the lock gate) are left out.
   bool has_top_surface = false;
   std::array<Vec3, 2> top_surface{};
+  // 2D/3D: only the nodes whose distance r from `annulus_centre` satisfies inner <= r < outer are
+  // kept (a ring, a disc with inner = 0, a spherical shell in 3D), e.g. the colliding elastic rings
+  // of Gray, Monaghan and Swift (2001).
+  bool has_annulus = false;
+  Vec3 annulus_centre{};
+  double annulus_inner_radius = 0;  // [m]
+  double annulus_outer_radius = 0;  // [m]
 };
 
 struct MaterialConfig {
