@@ -80,10 +80,12 @@ void BM_StandardSphStagePairLoop(benchmark::State& state) {
   params.smoothing_length = h;
   spsph::PairKernelCache<D, MS> pairs;
   spsph::update_pair_kernel_cache(Exec(), list, nodes.position, nodes.position, w, pairs);
-  for (auto _ : state) {
-    spsph::compute_standard_sph_rates(Exec(), list, pairs,
-                                      spsph::moving_particles(nodes.velocity, nodes.mass, nodes.density), stress,
-                                      params, no_cspm, spsph::node_rates(grad, acc));
+  spsph::StandardSphSources<D, MS> sources;
+  for (auto _ : state) {  // a stage: packing the sources, then the pair loop
+    spsph::pack_standard_sph_sources(Exec(), spsph::moving_particles(nodes.velocity, nodes.mass, nodes.density), stress,
+                                     false, sources);
+    spsph::compute_standard_sph_rates(Exec(), list, pairs, sources, stress, params, no_cspm,
+                                      spsph::node_rates(grad, acc));
     Exec().fence();
   }
   state.counters["pairs_per_s"] =

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -303,7 +304,7 @@ std::vector<std::array<Real, Dim>> brute_force_acceleration(const Particles<Dim>
 
 template <int Dim>
 struct KernelRun {
-  spsph::TensorField<Dim, MS> R;
+  spsph::ArtificialStressField<Dim, MS> R;
   spsph::VectorField<Dim, MS> acceleration;
   std::vector<std::array<Real, Dim>> base;  // the acceleration before the call
 };
@@ -314,7 +315,7 @@ template <int Dim, class Kernel>
 KernelRun<Dim> run_kernels(const Particles<Dim>& s, const Kernel& kernel, Real epsilon, Real n, spsph::SelfPairs self) {
   Exec exec;
   KernelRun<Dim> run;
-  run.R = spsph::TensorField<Dim, MS>("R", s.n);
+  run.R = spsph::ArtificialStressField<Dim, MS>("R", s.n);
   spsph::compute_artificial_stress(exec, s.stress, s.density, epsilon, run.R);
   const auto list = spsph::find_neighbours(exec, s.position, s.position, 1.1 * kernel.support_radius(), self);
   spsph::PairKernelCache<Dim, MS> pairs;
@@ -441,11 +442,22 @@ TEST(ArtificialStressKernel, TwoParticlesUnderTensionRepel) {
   }
 }
 
+TEST(ArtificialStressKernel, KernelRatioPowerMatchesPow) {
+  // Whole and half-whole exponents by squaring, others by pow: all within a few ulp of std::pow.
+  for (const double n : {0.5, 1.0, 2.0, 2.5, 3.0, 4.0, 7.5, 2.3, 0.1}) {
+    const spsph::KernelRatioPower power(n);
+    for (const double f : {1.0, 0.999, 0.5, 0.1234567, 1e-3, 1e-12}) {
+      const double expected = std::pow(f, n);
+      EXPECT_NEAR(power(f), expected, 8 * std::numeric_limits<double>::epsilon() * expected) << "n " << n << " f " << f;
+    }
+  }
+}
+
 TEST(ArtificialStressKernel, RejectsBadParameters) {
   const auto s = make_setup<2>(5, true);
   const spsph::CubicSplineKernel<2> kernel(1.2 * s.dx);
   Exec exec;
-  spsph::TensorField<2, MS> R("R", s.n);
+  spsph::ArtificialStressField<2, MS> R("R", s.n);
   spsph::compute_artificial_stress(exec, s.stress, s.density, 0.5, R);
   const auto list = spsph::find_neighbours(exec, s.position, s.position, kernel.support_radius());
   spsph::PairKernelCache<2, MS> pairs;

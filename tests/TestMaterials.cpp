@@ -674,3 +674,40 @@ TEST(MaterialsOnDevice, PerzynaVonMisesMatchesHost) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(DruckerPragerPrepare, MemoisedConstantsEqualTheDirectOnesAndNeverGoStale) {
+  DruckerPrager dp = bui_soil(5000, 10);
+  const auto direct = dp.cone();
+  SymTensor stress{-4e4, -1e4, -2e4, 1.5e4, 0, 0};
+  // Scale the deviator onto the cone (f = 0) so that the plastic branch runs.
+  {
+    const auto c = dp.cone();
+    const SymTensor s = stress.deviator();
+    const Real sqrt_j2 = std::sqrt(0.5 * s.contract(s)), i1 = stress.trace();
+    const Real target = c.k_c - c.alpha_phi * i1;
+    const Real f = target / sqrt_j2;
+    const Real p = i1 / 3;
+    stress = SymTensor{p + f * s.xx, p + f * s.yy, p + f * s.zz, f * s.xy, f * s.yz, f * s.xz};
+  }
+  const SymTensor d = stress.deviator();  // a shear strain rate along the deviator: loading
+  const SymTensor rate{1e-9 * d.xx, 1e-9 * d.yy, 1e-9 * d.zz, 1e-9 * d.xy, 0, 0};
+  Real p_direct = 0, p_prepared = 0;
+  const SymTensor r_direct = dp.stress_rate(rate, stress, 0, 0, p_direct);
+  dp.prepare();
+  EXPECT_EQ(dp.cone().alpha_phi, direct.alpha_phi);  // bitwise: the same tan, once
+  EXPECT_EQ(dp.cone().k_c, direct.k_c);
+  const SymTensor r_prepared = dp.stress_rate(rate, stress, 0, 0, p_prepared);
+  EXPECT_EQ(r_prepared.xx, r_direct.xx);
+  EXPECT_EQ(r_prepared.yy, r_direct.yy);
+  EXPECT_EQ(r_prepared.xy, r_direct.xy);
+  EXPECT_GT(p_direct, 0) << "the test stress must be on the cone and loading";
+  EXPECT_EQ(p_prepared, p_direct);
+  dp.friction_angle = 30 * kPi / 180;  // changed after prepare(): evaluated afresh
+  dp.dilatancy_angle = 5 * kPi / 180;
+  EXPECT_EQ(dp.tan_phi(), std::tan(30 * kPi / 180));
+  EXPECT_EQ(dp.sin_psi(), std::sin(5 * kPi / 180));
+}
+
+}  // namespace

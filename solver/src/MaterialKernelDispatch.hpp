@@ -40,6 +40,7 @@ auto with_material_and_kernel(const io::CaseConfig& config, F&& f) {
       dp.cohesion = m.cohesion;
       dp.friction_angle = m.friction_angle;
       dp.dilatancy_angle = m.dilatancy_angle;
+      dp.prepare();
       return with(dp);
     }
     case io::MaterialModel::PerzynaVonMises: {

@@ -4,7 +4,12 @@
 # The digests were recorded from the code before the phase redesign (issue 11) and re-recorded for
 # issue 12, where only two things changed: summary.json gained "status", and the kinetic energy in
 # flow.csv became a deterministic block sum (kernels/DeterministicSum.hpp; it moved by at most 2e-14
-# relative, every other value of every run bitwise as before). OMP_NUM_THREADS stays pinned.
+# relative, every other value of every run bitwise as before). Re-recorded for issue 14: the
+# Standard SPH stage loop sums m_j (sigma_i / rho_i^2 + sigma_j / rho_j^2) on packed per-node rows
+# (kernels/StandardSphSources.hpp) instead of m_j / rho_i^2 sigma_i + m_j / rho_j^2 sigma_j per pair,
+# and the artificial stress takes f^n by squaring: the 10 Standard SPH runs moved by round-off
+# (collapse_cohesive after 1000 steps: stress 3.9e-16, velocity 3.8e-16 relative), the 22
+# Stress-Particle and water runs stayed bitwise. OMP_NUM_THREADS stays pinned.
 #
 #   check_golden.sh SPSPH WORK_DIR [ID]            check all runs (or one)
 #   check_golden.sh --record SPSPH WORK_DIR [ID]   (re)write the digests: only for an intended change

@@ -27,13 +27,18 @@
 
 namespace spsph {
 
+/// R per node: LayoutRight, so that a pair gathers its neighbour's four components from one cache
+/// line (the default layout put them in four; the gather was most of the acceleration loop's time).
+template <int Dim, class MemorySpace>
+using ArtificialStressField = Kokkos::View<Real* [Dim][Dim], Kokkos::LayoutRight, MemorySpace>;
+
 /// R(i) = the artificial stress tensor of node i (Eqs. (4.84)-(4.90)) from its stress (a
 /// StressLayout<Dim> component field, e.g. ComponentField<StressLayout<Dim>::count, MemorySpace>)
 /// and density. Dim = 1 or 2.
 template <class ExecSpace, int Dim, class MemorySpace, class StressView>
 void compute_artificial_stress(const ExecSpace& exec, const StressView& stress,
                                const nondeduced_t<ScalarField<MemorySpace>>& density, Real epsilon,
-                               const TensorField<Dim, MemorySpace>& R) {
+                               const ArtificialStressField<Dim, MemorySpace>& R) {
   static_assert(Dim >= 1 && Dim <= 2,
                 "compute_artificial_stress: only 1D and 2D are supported; 3D needs an eigen-decomposition");
   if (stress.extent(1) != static_cast<std::size_t>(StressLayout<Dim>::count))
@@ -51,15 +56,45 @@ void compute_artificial_stress(const ExecSpace& exec, const StressView& stress,
       });
 }
 
+/// f^n for f in (0, 1]: by repeated squaring when n is a whole or half-whole number (the thesis's
+/// 2.5, Gray et al.'s 4: f^2 sqrt(f), f^4), else pow. Within a few ulp of pow and several times
+/// faster (pow per pair was the cost of the factor pass).
+struct KernelRatioPower {
+  Real exponent = 1;
+  int whole = 1;      // floor(n) when n is a multiple of 1/2 below 64, else -1 (use pow)
+  bool half = false;  // n - floor(n) = 1/2
+  explicit KernelRatioPower(Real n) : exponent(n) {
+    const Real twice = 2 * n;
+    if (twice == static_cast<Real>(static_cast<int>(twice)) && n < 64) {
+      whole = static_cast<int>(twice) / 2;
+      half = static_cast<int>(twice) % 2 == 1;
+    } else {
+      whole = -1;
+    }
+  }
+  KOKKOS_INLINE_FUNCTION Real operator()(Real f) const {
+    if (whole < 0) return math::pow(f, exponent);
+    Real result = half ? math::sqrt(f) : Real(1), base = f;
+    for (int e = whole; e > 0; e >>= 1) {
+      if (e & 1) result *= base;
+      base *= base;
+    }
+    return result;
+  }
+};
+
 /// acceleration(i) += sum_{j != i} m_j f_ij^n (R_i + R_j) . grad_i W_ij over the neighbours j of
 /// each target i in `list` (a node -> node list), with x_ij and grad_i W_ij from `pairs` (filled for
 /// `list`), f_ij = W(r_ij) / W(reference_distance) and n = `exponent` (2.5 in the thesis). Pairs
-/// outside the kernel support (a Verlet skin) have f = 0 and add nothing.
+/// with both R zero (both in compression) are skipped before the kernel value and the power; pairs
+/// outside the kernel support (a Verlet skin) have f = 0 and add nothing. The power is taken per
+/// tensile pair and stage rather than cached per step: a cache filled for every pair cost more than
+/// it saved wherever few pairs are in tension (colliding rings in free flight: all of them).
 template <class ExecSpace, int Dim, class MemorySpace, class Kernel>
 void add_artificial_stress_acceleration(const ExecSpace& exec, const NeighbourList<MemorySpace>& list,
                                         const PairKernelCache<Dim, MemorySpace>& pairs, const Kernel& kernel,
                                         const nondeduced_t<ScalarField<MemorySpace>>& mass,
-                                        const nondeduced_t<TensorField<Dim, MemorySpace>>& R, Real exponent,
+                                        const nondeduced_t<ArtificialStressField<Dim, MemorySpace>>& R, Real exponent,
                                         Real reference_distance,
                                         const nondeduced_t<VectorField<Dim, MemorySpace>>& acceleration) {
   if (!(exponent > 0))
@@ -77,6 +112,7 @@ void add_artificial_stress_acceleration(const ExecSpace& exec, const NeighbourLi
     throw std::invalid_argument("add_artificial_stress_acceleration: the pair cache is smaller than the list");
   const Real inv_w_ref = 1 / w_ref;
   const Kernel w = kernel;
+  const KernelRatioPower power(exponent);
   const auto xij = pairs.xij;
   const auto grad_w = pairs.grad_w;
   Kokkos::parallel_for(
@@ -106,7 +142,7 @@ void add_artificial_stress_acceleration(const ExecSpace& exec, const NeighbourLi
           for (int d = 0; d < Dim; ++d) r2 += xij(k, d) * xij(k, d);
           const Real f = w.value(math::sqrt(r2)) * inv_w_ref;
           if (!(f > 0)) continue;
-          const Real factor = mass(j) * math::pow(f, exponent);
+          const Real factor = mass(j) * power(f);
           for (int a = 0; a < Dim; ++a)
             for (int b = 0; b < Dim; ++b) acc[a] += factor * rsum[a][b] * grad_w(k, b);
         }

@@ -3,66 +3,111 @@
 // gradient (Eq. (4.18), for F_2) and the acceleration (Eq. (4.37) + AV + forces, F_1). Both depend
 // only on the stage state (u_s, sigma_s), so one traversal serves both: the positions, distance,
 // kernel gradient and CSPM correction of each pair are evaluated once instead of twice. The terms
-// are the same device functions as in VelocityGradient.hpp and MomentumRate.hpp. Pair geometry and
-// kernel gradients come from a PairKernelCache filled once per step.
+// are those of VelocityGradient.hpp and MomentumRate.hpp, written out on the packed source rows of
+// StandardSphSources.hpp (one row gathered per pair, no division per pair but the viscosity's).
+// Pair geometry and kernel gradients come from a PairKernelCache filled once per step.
 
 #include <spsph/kernels/BoundaryPolicy.hpp>
 #include <spsph/kernels/MomentumRate.hpp>
 #include <spsph/kernels/PairKernelCache.hpp>
 #include <spsph/kernels/ParticleViews.hpp>
-#include <spsph/kernels/VelocityGradient.hpp>
+#include <spsph/kernels/StandardSphSources.hpp>
+
+#include <stdexcept>
+#include <string>
 
 namespace spsph {
 
-/// `nodes`: the stage velocity, mass and density; `stress` the stage stress; `rates` receives the
-/// velocity gradient and acceleration; `boundary` adds its terms per node (BoundaryPolicy.hpp).
+/// `sources`: the stage velocity, mass, density and stress term of every node, packed by
+/// pack_standard_sph_sources (with difference_form = params.cspm); `stress` the stage stress (the
+/// boundary terms use node i's own); `rates` receives the velocity gradient and acceleration;
+/// `boundary` adds its terms per node (BoundaryPolicy.hpp). Pairs whose kernel gradient is zero
+/// (beyond the support, inside the list's Verlet skin) add nothing to any term and are skipped
+/// before their source row is read.
 template <class ExecSpace, int Dim, class MemorySpace, class StressView, class Boundary = NoBoundary<Dim>>
 void compute_standard_sph_rates(const ExecSpace& exec, const NeighbourList<MemorySpace>& list,
                                 const PairKernelCache<Dim, MemorySpace>& pairs,
-                                const MovingParticles<Dim, MemorySpace>& nodes, const StressView& stress,
+                                const StandardSphSources<Dim, MemorySpace>& sources, const StressView& stress,
                                 const MomentumParameters<Dim>& params,
                                 const nondeduced_t<TensorField<Dim, MemorySpace>>& cspm_correction,
                                 const NodeRates<Dim, MemorySpace>& rates, const Boundary& boundary = Boundary{}) {
+  using S = StandardSphSources<Dim, MemorySpace>;
+  if (sources.difference_form != params.cspm)
+    throw std::invalid_argument(std::string("compute_standard_sph_rates: the sources were packed for the ") +
+                                (sources.difference_form ? "CSPM difference" : "symmetric") +
+                                " form, the parameters ask for the other");
+  if (sources.size() != list.num_targets() || rates.acceleration.extent(0) != list.num_targets())
+    throw std::invalid_argument("compute_standard_sph_rates: sources, rates and list targets differ in length");
   MomentumParameters<Dim> wall_params = params;  // boundary pairs: symmetric form (sigma_B = sigma_i)
   wall_params.cspm = false;
-  const auto velocity = nodes.velocity;
-  const auto mass = nodes.mass;
-  const auto density = nodes.density;
+  const auto rows = sources.rows;
+  const auto xij_cache = pairs.xij;
+  const auto grad_w = pairs.grad_w;
   const auto velocity_gradient = rates.velocity_gradient;
   const auto acceleration = rates.acceleration;
+  const bool difference_form = params.cspm;              // CSPM's stress divergence
+  const bool corrected = cspm_correction.extent(0) > 0;  // grad~W (both gradients)
+  const bool viscous = params.av_alpha > 0 || params.av_beta > 0;
   Kokkos::parallel_for(
       "spsph::standard_sph_rates", Kokkos::RangePolicy<ExecSpace>(exec, 0, list.num_targets()),
       KOKKOS_LAMBDA(const int i) {
-        Real si[Dim][Dim], sj[Dim][Dim];
-        load_stress_matrix<Dim>(stress, i, si);
-        const Real rho_i = density(i);
+        Real ti[Dim][Dim], tj[Dim][Dim], ci[Dim][Dim];
+        load_packed_stress<Dim>(rows, i, S::stress, ti);
+        const Real rho_i = rows(i, S::density), inv_rho_i = 1 / rho_i;
+        Vec<Dim> ui;
+        for (int d = 0; d < Dim; ++d) ui[d] = rows(i, S::velocity + d);
+        for (int a = 0; a < Dim; ++a)
+          for (int b = 0; b < Dim; ++b) ci[a][b] = corrected ? cspm_correction(i, a, b) : Real(a == b);
         Real acc[Dim] = {};
         Real grad[Dim][Dim] = {};
         for (int k = list.begin(i); k < list.end(i); ++k) {
+          Vec<Dim> dw;
+          bool inside = false;
+          for (int d = 0; d < Dim; ++d) {
+            dw[d] = grad_w(k, d);
+            inside = inside || dw[d] != 0;
+          }
+          if (!inside) continue;  // j = i, or beyond the support: every term is zero
           const int j = list.neighbour(k);
-          if (j == i) continue;  // no contribution: grad W(0) = 0 and u_i - u_i = 0
-          Vec<Dim> xij, dw;
+          Vec<Dim> xij, dwc, uij;
           Real r2 = 0;
           for (int d = 0; d < Dim; ++d) {
-            xij[d] = pairs.xij(k, d);
-            dw[d] = pairs.grad_w(k, d);
+            xij[d] = xij_cache(k, d);
             r2 += xij[d] * xij[d];
+            uij[d] = ui[d] - rows(j, S::velocity + d);
           }
-          const auto dwc = corrected_gradient<Dim>(dw, cspm_correction, i);
-          const Real rho_j = density(j), m_j = mass(j);
-          Vec<Dim> uij, uji;
-          for (int d = 0; d < Dim; ++d) {
-            uij[d] = velocity(i, d) - velocity(j, d);
-            uji[d] = -uij[d];
+          for (int b = 0; b < Dim; ++b) {  // Eq. (4.79): grad~W = grad W . L_i
+            dwc[b] = corrected ? Real(0) : dw[b];
+            if (corrected)
+              for (int c = 0; c < Dim; ++c) dwc[b] += dw[c] * ci[c][b];
           }
-          accumulate_velocity_gradient_pair<Dim>(m_j / rho_j, uji, dwc, grad);
-          load_stress_matrix<Dim>(stress, j, sj);
-          accumulate_momentum_pair<Dim>(params, si, sj, rho_i, rho_j, m_j, uij, xij, r2, dw, dwc, acc);
+          const Real m_j = rows(j, S::mass), v_j = rows(j, S::volume);
+          // Eq. (4.18): grad u_i = sum_j V_j (u_j - u_i) (x) grad W_ij
+          for (int a = 0; a < Dim; ++a) {
+            const Real du = v_j * -uij[a];
+            for (int b = 0; b < Dim; ++b) grad[a][b] += du * dwc[b];
+          }
+          load_packed_stress<Dim>(rows, j, S::stress, tj);
+          if (difference_form) {
+            const Real factor = v_j * inv_rho_i;
+            for (int a = 0; a < Dim; ++a)
+              for (int b = 0; b < Dim; ++b) acc[a] += factor * (tj[a][b] - ti[a][b]) * dwc[b];
+          } else {  // Eq. (4.37) with t = sigma / rho^2
+            for (int a = 0; a < Dim; ++a)
+              for (int b = 0; b < Dim; ++b) acc[a] += m_j * (ti[a][b] + tj[a][b]) * dw[b];
+          }
+          if (viscous) {  // Eqs. (4.70)-(4.73), with the sign erratum of MomentumRate.hpp
+            Real u_dot_x = 0;
+            for (int d = 0; d < Dim; ++d) u_dot_x += uij[d] * xij[d];
+            const Real pi = artificial_viscosity(u_dot_x, r2, params.smoothing_length, params.sound_speed, rho_i,
+                                                 rows(j, S::density), params.av_alpha, params.av_beta);
+            for (int a = 0; a < Dim; ++a) acc[a] -= m_j * pi * dw[a];
+          }
         }
-        Vec<Dim> ui;
-        for (int d = 0; d < Dim; ++d) ui[d] = velocity(i, d);
+        Real si[Dim][Dim];
+        load_stress_matrix<Dim>(stress, i, si);
         boundary.node_terms(wall_params, i, si, rho_i, ui, acc, grad);
-        finish_acceleration<Dim>(params, velocity, i, acc);
+        for (int a = 0; a < Dim; ++a) acc[a] += params.body_force[a] - params.damping * ui[a];  // + b - mu_d u_i
         for (int a = 0; a < Dim; ++a) {
           acceleration(i, a) = acc[a];
           for (int b = 0; b < Dim; ++b) velocity_gradient(i, a, b) = grad[a][b];

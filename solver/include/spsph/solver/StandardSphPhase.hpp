@@ -73,7 +73,7 @@ class StandardSphPhase : public PhaseOutput<Dim, typename ExecSpace::memory_spac
     if (settings.artificial_stress_epsilon > 0) {
       if (!(settings.lattice_spacing > 0))
         throw std::invalid_argument("StandardSphPhase: artificial stress needs lattice_spacing > 0");
-      artificial_stress_ = TensorField<Dim, memory_space>("nodes.artificial_stress", n);
+      artificial_stress_ = ArtificialStressField<Dim, memory_space>("nodes.artificial_stress", n);
     }
     if (settings.cspm) cspm_ = TensorField<Dim, memory_space>("nodes.cspm_inverse", n);
     apply_node_constraints(exec_, constraints_, nodes_.velocity, stress_);
@@ -108,9 +108,10 @@ class StandardSphPhase : public PhaseOutput<Dim, typename ExecSpace::memory_spac
     const Scalar density = settings_.continuity_density ? density_rk_.stage : nodes_.density;
     MomentumParameters<Dim> params = stage_momentum_parameters<Dim>(settings_, sound_speed_, t);
     params.cspm = settings_.cspm;
-    compute_standard_sph_rates(exec_, list_, pairs_, moving_particles(velocity_.stage, nodes_.mass, density),
-                               stress_rk_.stage, params, cspm_, node_rates(velocity_gradient_, velocity_.rate),
-                               node_walls_);
+    pack_standard_sph_sources(exec_, moving_particles(velocity_.stage, nodes_.mass, density), stress_rk_.stage,
+                              params.cspm, sources_);
+    compute_standard_sph_rates(exec_, list_, pairs_, sources_, stress_rk_.stage, params, cspm_,
+                               node_rates(velocity_gradient_, velocity_.rate), node_walls_);
     walls_.add_repulsion(exec_, repulsion_pairs_, nodes_.position, velocity_.rate);
     if constexpr (Dim <= 2) {  // (2D, and uniaxial in 1D)
       if (settings_.artificial_stress_epsilon > 0) {
@@ -249,7 +250,8 @@ class StandardSphPhase : public PhaseOutput<Dim, typename ExecSpace::memory_spac
   NodeConstraints<Dim, memory_space> constraints_;
   VerletSkin<Dim, memory_space> skin_;
   NeighbourList<memory_space> list_;
-  PairKernelCache<Dim, memory_space> pairs_;  // x_ij, grad W_ij of list_, refreshed every step
+  PairKernelCache<Dim, memory_space> pairs_;       // x_ij, grad W_ij of list_, refreshed every step
+  StandardSphSources<Dim, memory_space> sources_;  // the stage state packed per node, once per stage
   DummyWalls<Dim, memory_space> walls_;
   NeighbourList<memory_space> repulsion_pairs_;   // node -> repulsive boundary particles
   DummyWallPairs<Dim, memory_space> node_walls_;  // node -> dummy pairs (inactive without walls)
@@ -268,7 +270,7 @@ class StandardSphPhase : public PhaseOutput<Dim, typename ExecSpace::memory_spac
   Vector normal_;
   ParticleShiftingScratch<Dim, memory_space> shift_scratch_;
   long surface_nodes_ = 0;
-  TensorField<Dim, memory_space> artificial_stress_;  // R of Eqs. (4.82)-(4.90); empty unless enabled
+  ArtificialStressField<Dim, memory_space> artificial_stress_;  // R of Eqs. (4.82)-(4.90); empty unless enabled
 };
 
 }  // namespace spsph

@@ -30,6 +30,8 @@
 #include <spsph/core/Types.hpp>
 #include <spsph/core/materials/LinearElastic.hpp>
 
+#include <limits>
+
 namespace spsph {
 
 namespace material_detail {
@@ -61,6 +63,25 @@ struct DruckerPrager {
   /// + k_c): rounding after the stress return leaves |f| at that level, and such a stress must still
   /// flow plastically rather than drift off the surface elastically.
   Real surface_tolerance = 1e-8;
+  /// tan(phi) and sin(psi) memoised by prepare() together with the angles they came from: the
+  /// stage loops would call tan per node and stage (6 % of a Standard SPH collapse step). An angle
+  /// changed after prepare() no longer matches and is evaluated afresh, so the memo cannot go stale.
+  Real prepared_friction_angle = std::numeric_limits<Real>::quiet_NaN(), prepared_tan_phi = 0;
+  Real prepared_dilatancy_angle = std::numeric_limits<Real>::quiet_NaN(), prepared_sin_psi = 0;
+
+  /// Host: memoise tan(phi) and sin(psi) (the solver calls this once after set-up).
+  void prepare() {
+    prepared_friction_angle = friction_angle;
+    prepared_tan_phi = material_detail::tan(friction_angle);
+    prepared_dilatancy_angle = dilatancy_angle;
+    prepared_sin_psi = material_detail::sin(dilatancy_angle);
+  }
+  KOKKOS_INLINE_FUNCTION Real tan_phi() const {
+    return friction_angle == prepared_friction_angle ? prepared_tan_phi : material_detail::tan(friction_angle);
+  }
+  KOKKOS_INLINE_FUNCTION Real sin_psi() const {
+    return dilatancy_angle == prepared_dilatancy_angle ? prepared_sin_psi : material_detail::sin(dilatancy_angle);
+  }
 
   /// Host only.
   void validate() const {
@@ -91,7 +112,7 @@ struct DruckerPrager {
     Real alpha_phi, k_c;
   };
   KOKKOS_INLINE_FUNCTION Cone cone() const {
-    const Real t = material_detail::tan(friction_angle);
+    const Real t = tan_phi();
     const Real root = math::sqrt(9 + 12 * t * t);
     return {t / root, 3 * cohesion / root};
   }
@@ -127,7 +148,7 @@ struct DruckerPrager {
 
     const Real g_mod = elastic.shear_modulus();
     const Real k_mod = elastic.bulk_modulus();
-    const Real sin_psi = material_detail::sin(dilatancy_angle);
+    const Real sin_psi = this->sin_psi();
     // G / sqrt(J2), zero at the apex.
     const Real g_over_sqrt_j2 = sqrt_j2 > 0 ? g_mod / sqrt_j2 : Real(0);
     // Eq. (3.36) with the K restored in the first term. s : eps_dot = s : e_dot since tr(s) = 0.
