@@ -83,7 +83,7 @@ void BM_StandardSphStagePairLoop(benchmark::State& state) {
   spsph::StandardSphSources<D, MS> sources;
   for (auto _ : state) {  // a stage: packing the sources, then the pair loop
     spsph::pack_standard_sph_sources(Exec(), spsph::moving_particles(nodes.velocity, nodes.mass, nodes.density), stress,
-                                     false, sources);
+                                     false, 0.0, sources);
     spsph::compute_standard_sph_rates(Exec(), list, pairs, sources, stress, params, no_cspm,
                                       spsph::node_rates(grad, acc));
     Exec().fence();

@@ -3,10 +3,12 @@
 // MomentumRate.hpp and VelocityGradient.hpp: every particle against every other, on a jittered
 // lattice with random velocities, densities, masses and stresses, a list with a 30 % Verlet skin,
 // artificial viscosity, body force and damping; the symmetric form and CSPM's corrected difference
-// form with a random correction matrix; 1D, 2D and 3D.
+// form with a random correction matrix; with the artificial stress of Eq. (4.82) (std::pow, R from
+// core/ArtificialStress.hpp); 1D, 2D and 3D.
 
 #include "TestCommon.hpp"
 
+#include <spsph/core/ArtificialStress.hpp>
 #include <spsph/core/Lattice.hpp>
 #include <spsph/core/SmoothingKernel.hpp>
 #include <spsph/core/StressLayout.hpp>
@@ -27,7 +29,7 @@ using Exec = Kokkos::DefaultExecutionSpace;
 using MS = Exec::memory_space;
 
 template <int Dim>
-void check_against_brute_force(bool cspm) {
+void check_against_brute_force(bool cspm, Real artificial_stress_epsilon = 0) {
   constexpr int ns = spsph::StressLayout<Dim>::count;
   const int n = Dim == 1 ? 40 : (Dim == 2 ? 12 : 6);
   const Real dx = 0.1;
@@ -81,9 +83,20 @@ void check_against_brute_force(bool cspm) {
   spsph::update_pair_kernel_cache(exec, list, nodes.position, nodes.position, kernel, pairs);
   spsph::StandardSphSources<Dim, MS> sources;
   const auto moving = spsph::moving_particles(nodes.velocity, nodes.mass, nodes.density);
-  spsph::pack_standard_sph_sources(exec, moving, stress, cspm, sources);
-  spsph::compute_standard_sph_rates(exec, list, pairs, sources, stress, params, correction,
-                                    spsph::node_rates(grad, acc));
+  const Real exponent = 2.5;
+  spsph::pack_standard_sph_sources(exec, moving, stress, cspm, artificial_stress_epsilon, sources);
+  if constexpr (Dim <= 2) {
+    if (artificial_stress_epsilon > 0)
+      spsph::compute_standard_sph_rates(exec, list, pairs, sources, stress, params, correction,
+                                        spsph::node_rates(grad, acc), spsph::NoBoundary<Dim>{},
+                                        spsph::make_artificial_stress_pairs<Dim>(kernel, exponent, dx));
+    else
+      spsph::compute_standard_sph_rates(exec, list, pairs, sources, stress, params, correction,
+                                        spsph::node_rates(grad, acc));
+  } else {
+    spsph::compute_standard_sph_rates(exec, list, pairs, sources, stress, params, correction,
+                                      spsph::node_rates(grad, acc));
+  }
   exec.fence();
   const auto grad_h = spsph::test::to_host(grad);
   const auto acc_h = spsph::test::to_host(acc);
@@ -113,6 +126,16 @@ void check_against_brute_force(bool cspm) {
       spsph::accumulate_velocity_gradient_pair<Dim>(m(j) / rho(j), uji, dwc, g_ref);
       spsph::load_stress_matrix<Dim>(s, static_cast<int>(j), sj);
       spsph::accumulate_momentum_pair<Dim>(params, si, sj, rho(i), rho(j), m(j), uij, xij, r2, dw, dwc, a_ref);
+      if constexpr (Dim <= 2) {
+        if (artificial_stress_epsilon > 0) {  // Eq. (4.82) with std::pow
+          Real ri[Dim][Dim], rj[Dim][Dim];
+          spsph::artificial_stress<Dim>(si, rho(i), artificial_stress_epsilon, ri);
+          spsph::artificial_stress<Dim>(sj, rho(j), artificial_stress_epsilon, rj);
+          const Real f = kernel.value(std::sqrt(r2)) / kernel.value(dx);
+          for (int a = 0; a < Dim; ++a)
+            for (int b = 0; b < Dim; ++b) a_ref[a] += m(j) * std::pow(f, exponent) * (ri[a][b] + rj[a][b]) * dw[b];
+        }
+      }
     }
     for (int a = 0; a < Dim; ++a) a_ref[a] += params.body_force[a] - params.damping * u(i, a);
     for (int a = 0; a < Dim; ++a) {
@@ -136,6 +159,8 @@ TEST(StandardSphRates, SymmetricFormMatchesBruteForce1D) { check_against_brute_f
 TEST(StandardSphRates, SymmetricFormMatchesBruteForce2D) { check_against_brute_force<2>(false); }
 TEST(StandardSphRates, SymmetricFormMatchesBruteForce3D) { check_against_brute_force<3>(false); }
 TEST(StandardSphRates, CspmDifferenceFormMatchesBruteForce2D) { check_against_brute_force<2>(true); }
+TEST(StandardSphRates, WithArtificialStressMatchesBruteForce1D) { check_against_brute_force<1>(false, 0.5); }
+TEST(StandardSphRates, WithArtificialStressMatchesBruteForce2D) { check_against_brute_force<2>(false, 0.5); }
 TEST(StandardSphRates, CspmDifferenceFormMatchesBruteForce3D) { check_against_brute_force<3>(true); }
 
 TEST(StandardSphRates, SourcesPackedForTheOtherFormAreRefused) {
@@ -154,7 +179,7 @@ TEST(StandardSphRates, SourcesPackedForTheOtherFormAreRefused) {
   spsph::update_pair_kernel_cache(exec, list, nodes.position, nodes.position, kernel, pairs);
   spsph::StandardSphSources<2, MS> sources;
   spsph::pack_standard_sph_sources(exec, spsph::moving_particles(nodes.velocity, nodes.mass, nodes.density), stress,
-                                   true, sources);
+                                   true, 0.0, sources);
   spsph::MomentumParameters<2> params;  // symmetric form
   EXPECT_THROW(
       spsph::compute_standard_sph_rates(exec, list, pairs, sources, stress, params, none, spsph::node_rates(grad, acc)),

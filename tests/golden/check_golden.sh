@@ -7,7 +7,7 @@
 # relative, every other value of every run bitwise as before). Re-recorded for issue 14: the
 # Standard SPH stage loop sums m_j (sigma_i / rho_i^2 + sigma_j / rho_j^2) on packed per-node rows
 # (kernels/StandardSphSources.hpp) instead of m_j / rho_i^2 sigma_i + m_j / rho_j^2 sigma_j per pair,
-# and the artificial stress takes f^n by squaring: the 10 Standard SPH runs moved by round-off
+# and the artificial stress takes f^n by squaring in the same pass: the 10 Standard SPH runs moved by round-off
 # (collapse_cohesive after 1000 steps: stress 3.9e-16, velocity 3.8e-16 relative), the 22
 # Stress-Particle and water runs stayed bitwise. OMP_NUM_THREADS stays pinned.
 #

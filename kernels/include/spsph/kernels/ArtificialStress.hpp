@@ -8,7 +8,9 @@
 // spacing. R < 0 in tension, so the term pushes close pairs under tension apart. The pair term is
 // antisymmetric in i, j (grad_j W_ji = -grad_i W_ij), so total momentum is conserved.
 //
-// Two loops: compute_artificial_stress (per node, from the stage stress) and
+// The pair term is ArtificialStressPairs, summed by the Standard SPH stage loop itself
+// (StandardSphRates.hpp, R packed with the other source data) and by two standalone loops kept for
+// other callers and the tests: compute_artificial_stress (per node, from the stage stress) and
 // add_artificial_stress_acceleration (a gather over each node's neighbours, adding to an
 // acceleration already holding the other terms; no atomics, so deterministic).
 
@@ -83,6 +85,48 @@ struct KernelRatioPower {
   }
 };
 
+/// The pair term of Eq. (4.82) for the fused Standard SPH stage loop (StandardSphRates.hpp):
+/// acc += m_j f_ij^n (R_i + R_j) . grad_i W_ij, f_ij = W(r_ij) / W(dx), skipped when both R vanish
+/// (both in compression) or beyond the support (f = 0). make_artificial_stress_pairs checks n and dx.
+template <int Dim, class Kernel>
+struct ArtificialStressPairs {
+  static constexpr bool active = true;
+  Kernel kernel;
+  Real inv_w_ref = 0;
+  KernelRatioPower power{1};
+
+  KOKKOS_INLINE_FUNCTION void accumulate(Real r2, const Real (&rsum)[Dim][Dim], Real mass_j, const Vec<Dim>& dw,
+                                         Real (&acc)[Dim]) const {
+    const Real f = kernel.value(math::sqrt(r2)) * inv_w_ref;
+    if (!(f > 0)) return;
+    const Real factor = mass_j * power(f);
+    for (int a = 0; a < Dim; ++a)
+      for (int b = 0; b < Dim; ++b) acc[a] += factor * rsum[a][b] * dw[b];
+  }
+};
+
+/// No artificial stress (the stage loop's default): compiled out.
+struct NoArtificialStressPairs {
+  static constexpr bool active = false;
+};
+
+/// Host: the pair term for kernel `kernel`, exponent n and reference distance dx (the initial spacing).
+template <int Dim, class Kernel>
+ArtificialStressPairs<Dim, Kernel> make_artificial_stress_pairs(const Kernel& kernel, Real exponent,
+                                                                Real reference_distance) {
+  if (!(exponent > 0))
+    throw std::invalid_argument("artificial stress: exponent n must be > 0 (got " + std::to_string(exponent) + ")");
+  const Real w_ref = kernel.value(reference_distance);
+  if (!(reference_distance > 0) || !(w_ref > 0))
+    throw std::invalid_argument("artificial stress: reference distance " + std::to_string(reference_distance) +
+                                " must be > 0 and inside the kernel support (W(dx) > 0)");
+  ArtificialStressPairs<Dim, Kernel> pairs;
+  pairs.kernel = kernel;
+  pairs.inv_w_ref = 1 / w_ref;
+  pairs.power = KernelRatioPower(exponent);
+  return pairs;
+}
+
 /// acceleration(i) += sum_{j != i} m_j f_ij^n (R_i + R_j) . grad_i W_ij over the neighbours j of
 /// each target i in `list` (a node -> node list), with x_ij and grad_i W_ij from `pairs` (filled for
 /// `list`), f_ij = W(r_ij) / W(reference_distance) and n = `exponent` (2.5 in the thesis). Pairs
@@ -97,22 +141,12 @@ void add_artificial_stress_acceleration(const ExecSpace& exec, const NeighbourLi
                                         const nondeduced_t<ArtificialStressField<Dim, MemorySpace>>& R, Real exponent,
                                         Real reference_distance,
                                         const nondeduced_t<VectorField<Dim, MemorySpace>>& acceleration) {
-  if (!(exponent > 0))
-    throw std::invalid_argument("add_artificial_stress_acceleration: exponent n must be > 0 (got " +
-                                std::to_string(exponent) + ")");
-  const Real w_ref = kernel.value(reference_distance);
-  if (!(reference_distance > 0) || !(w_ref > 0))
-    throw std::invalid_argument("add_artificial_stress_acceleration: reference distance " +
-                                std::to_string(reference_distance) +
-                                " must be > 0 and inside the kernel support (W(dx) > 0)");
+  const auto term = make_artificial_stress_pairs<Dim>(kernel, exponent, reference_distance);
   if (list.num_targets() != acceleration.extent(0) || list.num_targets() != R.extent(0))
     throw std::invalid_argument(
         "add_artificial_stress_acceleration: list targets, R and acceleration differ in length");
   if (pairs.size() < list.num_pairs())
     throw std::invalid_argument("add_artificial_stress_acceleration: the pair cache is smaller than the list");
-  const Real inv_w_ref = 1 / w_ref;
-  const Kernel w = kernel;
-  const KernelRatioPower power(exponent);
   const auto xij = pairs.xij;
   const auto grad_w = pairs.grad_w;
   Kokkos::parallel_for(
@@ -139,12 +173,12 @@ void add_artificial_stress_acceleration(const ExecSpace& exec, const NeighbourLi
             }
           if (zero) continue;  // both in compression: skip the kernel evaluation and the power
           Real r2 = 0;
-          for (int d = 0; d < Dim; ++d) r2 += xij(k, d) * xij(k, d);
-          const Real f = w.value(math::sqrt(r2)) * inv_w_ref;
-          if (!(f > 0)) continue;
-          const Real factor = mass(j) * power(f);
-          for (int a = 0; a < Dim; ++a)
-            for (int b = 0; b < Dim; ++b) acc[a] += factor * rsum[a][b] * grad_w(k, b);
+          Vec<Dim> dw;
+          for (int d = 0; d < Dim; ++d) {
+            r2 += xij(k, d) * xij(k, d);
+            dw[d] = grad_w(k, d);
+          }
+          term.accumulate(r2, rsum, mass(j), dw, acc);
         }
         for (int a = 0; a < Dim; ++a) acceleration(i, a) += acc[a];
       });

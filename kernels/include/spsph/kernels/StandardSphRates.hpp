@@ -5,8 +5,10 @@
 // kernel gradient and CSPM correction of each pair are evaluated once instead of twice. The terms
 // are those of VelocityGradient.hpp and MomentumRate.hpp, written out on the packed source rows of
 // StandardSphSources.hpp (one row gathered per pair, no division per pair but the viscosity's).
-// Pair geometry and kernel gradients come from a PairKernelCache filled once per step.
+// Pair geometry and kernel gradients come from a PairKernelCache filled once per step. With the
+// artificial stress (ArtificialStressPairs), its pair term (4.82) is summed in the same pass.
 
+#include <spsph/kernels/ArtificialStress.hpp>
 #include <spsph/kernels/BoundaryPolicy.hpp>
 #include <spsph/kernels/MomentumRate.hpp>
 #include <spsph/kernels/PairKernelCache.hpp>
@@ -24,18 +26,22 @@ namespace spsph {
 /// `boundary` adds its terms per node (BoundaryPolicy.hpp). Pairs whose kernel gradient is zero
 /// (beyond the support, inside the list's Verlet skin) add nothing to any term and are skipped
 /// before their source row is read.
-template <class ExecSpace, int Dim, class MemorySpace, class StressView, class Boundary = NoBoundary<Dim>>
+template <class ExecSpace, int Dim, class MemorySpace, class StressView, class Boundary = NoBoundary<Dim>,
+          class ArtificialStress = NoArtificialStressPairs>
 void compute_standard_sph_rates(const ExecSpace& exec, const NeighbourList<MemorySpace>& list,
                                 const PairKernelCache<Dim, MemorySpace>& pairs,
                                 const StandardSphSources<Dim, MemorySpace>& sources, const StressView& stress,
                                 const MomentumParameters<Dim>& params,
                                 const nondeduced_t<TensorField<Dim, MemorySpace>>& cspm_correction,
-                                const NodeRates<Dim, MemorySpace>& rates, const Boundary& boundary = Boundary{}) {
+                                const NodeRates<Dim, MemorySpace>& rates, const Boundary& boundary = Boundary{},
+                                const ArtificialStress& artificial_stress = ArtificialStress{}) {
   using S = StandardSphSources<Dim, MemorySpace>;
   if (sources.difference_form != params.cspm)
     throw std::invalid_argument(std::string("compute_standard_sph_rates: the sources were packed for the ") +
                                 (sources.difference_form ? "CSPM difference" : "symmetric") +
                                 " form, the parameters ask for the other");
+  if (ArtificialStress::active && !sources.has_artificial_stress)
+    throw std::invalid_argument("compute_standard_sph_rates: the artificial stress needs sources packed with R");
   if (sources.size() != list.num_targets() || rates.acceleration.extent(0) != list.num_targets())
     throw std::invalid_argument("compute_standard_sph_rates: sources, rates and list targets differ in length");
   MomentumParameters<Dim> wall_params = params;  // boundary pairs: symmetric form (sigma_B = sigma_i)
@@ -51,8 +57,14 @@ void compute_standard_sph_rates(const ExecSpace& exec, const NeighbourList<Memor
   Kokkos::parallel_for(
       "spsph::standard_sph_rates", Kokkos::RangePolicy<ExecSpace>(exec, 0, list.num_targets()),
       KOKKOS_LAMBDA(const int i) {
-        Real ti[Dim][Dim], tj[Dim][Dim], ci[Dim][Dim];
+        Real ti[Dim][Dim], tj[Dim][Dim], ci[Dim][Dim], ri[Dim][Dim] = {};
         load_packed_stress<Dim>(rows, i, S::stress, ti);
+        bool ri_zero = true;
+        if constexpr (ArtificialStress::active) {
+          load_packed_stress<Dim>(rows, i, S::artificial_stress, ri);
+          for (int a = 0; a < Dim; ++a)
+            for (int b = 0; b < Dim; ++b) ri_zero = ri_zero && ri[a][b] == 0;
+        }
         const Real rho_i = rows(i, S::density), inv_rho_i = 1 / rho_i;
         Vec<Dim> ui;
         for (int d = 0; d < Dim; ++d) ui[d] = rows(i, S::velocity + d);
@@ -102,6 +114,17 @@ void compute_standard_sph_rates(const ExecSpace& exec, const NeighbourList<Memor
             const Real pi = artificial_viscosity(u_dot_x, r2, params.smoothing_length, params.sound_speed, rho_i,
                                                  rows(j, S::density), params.av_alpha, params.av_beta);
             for (int a = 0; a < Dim; ++a) acc[a] -= m_j * pi * dw[a];
+          }
+          if constexpr (ArtificialStress::active) {  // Eq. (4.82), skipped when both are in compression
+            Real rsum[Dim][Dim];
+            bool zero = ri_zero;
+            for (int a = 0; a < Dim; ++a)
+              for (int b = 0; b < Dim; ++b) {
+                const Real rj = rows(j, S::artificial_stress + packed_stress_index<Dim>(a, b));
+                rsum[a][b] = ri[a][b] + rj;
+                zero = zero && rj == 0;
+              }
+            if (!zero) artificial_stress.accumulate(r2, rsum, m_j, dw, acc);
           }
         }
         Real si[Dim][Dim];

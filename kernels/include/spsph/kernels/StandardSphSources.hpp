@@ -9,12 +9,16 @@
 //   t_j = sigma_j             (CSPM difference form:        (1/rho_i) sum_j V_j (t_j - t_i) . grad~W_ij)
 //
 // Only the in-plane (Dim x Dim) stress block enters the momentum balance (load_stress_matrix).
+// With the artificial stress on, each row also carries the node's R (Eqs. (4.84)-(4.90)), so that
+// its pair term (Eq. (4.82)) is summed in the same pass from the row already gathered.
 
+#include <spsph/core/ArtificialStress.hpp>
 #include <spsph/core/StressLayout.hpp>
 #include <spsph/core/Types.hpp>
 #include <spsph/kernels/MomentumRate.hpp>
 #include <spsph/kernels/ParticleViews.hpp>
 
+#include <stdexcept>
 #include <string>
 
 namespace spsph {
@@ -23,9 +27,20 @@ template <int Dim, class MemorySpace>
 struct StandardSphSources {
   static constexpr int stress_count = Dim * (Dim + 1) / 2;  // in-plane symmetric components
   // Columns of a row; the stress term's components are xx (, yy, xy) (, zz, xy, yz, xz in 3D).
-  enum : int { mass = 0, volume = 1, density = 2, velocity = 3, stress = 3 + Dim, width = 3 + Dim + stress_count };
-  Kokkos::View<Real* [width], Kokkos::LayoutRight, MemorySpace> rows;
-  bool difference_form = false;  // t_j = sigma_j (CSPM); else sigma_j / rho_j^2
+  // With the artificial stress on, R follows in the same order (`artificial_stress` .. `width`).
+  enum : int {
+    mass = 0,
+    volume = 1,
+    density = 2,
+    velocity = 3,
+    stress = 3 + Dim,
+    artificial_stress = 3 + Dim + stress_count,
+    base_width = artificial_stress,
+    width_with_artificial_stress = artificial_stress + stress_count
+  };
+  Kokkos::View<Real**, Kokkos::LayoutRight, MemorySpace> rows;
+  bool difference_form = false;        // t_j = sigma_j (CSPM); else sigma_j / rho_j^2
+  bool has_artificial_stress = false;  // R_j in the row (Eqs. (4.84)-(4.90))
 
   std::size_t size() const { return rows.extent(0); }
 };
@@ -40,17 +55,23 @@ KOKKOS_INLINE_FUNCTION constexpr int packed_stress_index(int a, int b) {
 }
 
 /// Packs `nodes` (stage velocity, mass, density) and their stage `stress` into `sources`, allocating
-/// it on first use or when the node count changed. `difference_form`: CSPM's t = sigma.
+/// it on first use or when the node count or row width changed. `difference_form`: CSPM's
+/// t = sigma. `artificial_stress_epsilon` > 0 (1D/2D): also R of each node from its stage stress
+/// and density (core/ArtificialStress.hpp), for the artificial stress term of the stage loop.
 template <class ExecSpace, int Dim, class MemorySpace, class StressView>
 void pack_standard_sph_sources(const ExecSpace& exec, const MovingParticles<Dim, MemorySpace>& nodes,
-                               const StressView& stress, bool difference_form,
+                               const StressView& stress, bool difference_form, Real artificial_stress_epsilon,
                                StandardSphSources<Dim, MemorySpace>& sources) {
   using S = StandardSphSources<Dim, MemorySpace>;
+  const bool with_r = artificial_stress_epsilon > 0;
+  if (with_r && Dim > 2) throw std::invalid_argument("pack_standard_sph_sources: the artificial stress is 1D/2D only");
   const std::size_t n = nodes.mass.extent(0);
-  if (sources.rows.extent(0) != n)
+  const std::size_t width = with_r ? S::width_with_artificial_stress : S::base_width;
+  if (sources.rows.extent(0) != n || sources.rows.extent(1) != width)
     sources.rows = decltype(sources.rows)(
-        Kokkos::view_alloc(std::string("spsph::StandardSphSources"), Kokkos::WithoutInitializing), n);
+        Kokkos::view_alloc(std::string("spsph::StandardSphSources"), Kokkos::WithoutInitializing), n, width);
   sources.difference_form = difference_form;
+  sources.has_artificial_stress = with_r;
   const auto rows = sources.rows;
   const auto velocity = nodes.velocity;
   const auto mass = nodes.mass;
@@ -67,6 +88,14 @@ void pack_standard_sph_sources(const ExecSpace& exec, const MovingParticles<Dim,
         const Real scale = difference_form ? Real(1) : 1 / (rho * rho);
         for (int a = 0; a < Dim; ++a)
           for (int b = a; b < Dim; ++b) rows(j, S::stress + packed_stress_index<Dim>(a, b)) = s[a][b] * scale;
+        if constexpr (Dim <= 2) {
+          if (with_r) {
+            Real r[Dim][Dim];
+            artificial_stress<Dim>(s, rho, artificial_stress_epsilon, r);
+            for (int a = 0; a < Dim; ++a)
+              for (int b = a; b < Dim; ++b) rows(j, S::artificial_stress + packed_stress_index<Dim>(a, b)) = r[a][b];
+          }
+        }
       });
 }
 

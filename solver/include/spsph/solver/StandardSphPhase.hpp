@@ -70,11 +70,8 @@ class StandardSphPhase : public PhaseOutput<Dim, typename ExecSpace::memory_spac
       sound_speed_ = material_.sound_speed(rho0());
     }
     velocity_gradient_ = TensorField<Dim, memory_space>("nodes.velocity_gradient", n);
-    if (settings.artificial_stress_epsilon > 0) {
-      if (!(settings.lattice_spacing > 0))
-        throw std::invalid_argument("StandardSphPhase: artificial stress needs lattice_spacing > 0");
-      artificial_stress_ = ArtificialStressField<Dim, memory_space>("nodes.artificial_stress", n);
-    }
+    if (settings.artificial_stress_epsilon > 0 && !(settings.lattice_spacing > 0))
+      throw std::invalid_argument("StandardSphPhase: artificial stress needs lattice_spacing > 0");
     if (settings.cspm) cspm_ = TensorField<Dim, memory_space>("nodes.cspm_inverse", n);
     apply_node_constraints(exec_, constraints_, nodes_.velocity, stress_);
     refresh_neighbours(true);
@@ -108,20 +105,17 @@ class StandardSphPhase : public PhaseOutput<Dim, typename ExecSpace::memory_spac
     const Scalar density = settings_.continuity_density ? density_rk_.stage : nodes_.density;
     MomentumParameters<Dim> params = stage_momentum_parameters<Dim>(settings_, sound_speed_, t);
     params.cspm = settings_.cspm;
+    const Real epsilon = Dim <= 2 ? settings_.artificial_stress_epsilon : Real(0);
     pack_standard_sph_sources(exec_, moving_particles(velocity_.stage, nodes_.mass, density), stress_rk_.stage,
-                              params.cspm, sources_);
-    compute_standard_sph_rates(exec_, list_, pairs_, sources_, stress_rk_.stage, params, cspm_,
-                               node_rates(velocity_gradient_, velocity_.rate), node_walls_);
+                              params.cspm, epsilon, sources_);
+    const auto rates = node_rates(velocity_gradient_, velocity_.rate);
+    if (epsilon > 0)  // with the artificial stress pair term of Eq. (4.82), in the same pass
+      compute_standard_sph_rates(
+          exec_, list_, pairs_, sources_, stress_rk_.stage, params, cspm_, rates, node_walls_,
+          make_artificial_stress_pairs<Dim>(kernel_, settings_.artificial_stress_exponent, settings_.lattice_spacing));
+    else
+      compute_standard_sph_rates(exec_, list_, pairs_, sources_, stress_rk_.stage, params, cspm_, rates, node_walls_);
     walls_.add_repulsion(exec_, repulsion_pairs_, nodes_.position, velocity_.rate);
-    if constexpr (Dim <= 2) {  // (2D, and uniaxial in 1D)
-      if (settings_.artificial_stress_epsilon > 0) {
-        compute_artificial_stress<ExecSpace, Dim, memory_space>(
-            exec_, stress_rk_.stage, density, settings_.artificial_stress_epsilon, artificial_stress_);
-        add_artificial_stress_acceleration(exec_, list_, pairs_, kernel_, nodes_.mass, artificial_stress_,
-                                           settings_.artificial_stress_exponent, settings_.lattice_spacing,
-                                           velocity_.rate);
-      }
-    }
     compute_stress_rate<ExecSpace, Dim, memory_space>(exec_, velocity_gradient_, stress_rk_.stage, plastic_rk_.stage,
                                                       density, material_, t, stress_rk_.rate, plastic_rk_.rate,
                                                       density_rk_.rate);
@@ -270,7 +264,6 @@ class StandardSphPhase : public PhaseOutput<Dim, typename ExecSpace::memory_spac
   Vector normal_;
   ParticleShiftingScratch<Dim, memory_space> shift_scratch_;
   long surface_nodes_ = 0;
-  ArtificialStressField<Dim, memory_space> artificial_stress_;  // R of Eqs. (4.82)-(4.90); empty unless enabled
 };
 
 }  // namespace spsph
