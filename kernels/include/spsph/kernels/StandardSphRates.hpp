@@ -57,6 +57,7 @@ void compute_standard_sph_rates(const ExecSpace& exec, const NeighbourList<Memor
   Kokkos::parallel_for(
       "spsph::standard_sph_rates", Kokkos::RangePolicy<ExecSpace>(exec, 0, list.num_targets()),
       KOKKOS_LAMBDA(const int i) {
+        const ArtificialStress& as_pairs = artificial_stress;  // nvcc: no first capture inside `if constexpr`
         Real ti[Dim][Dim], tj[Dim][Dim], ci[Dim][Dim], ri[Dim][Dim] = {};
         load_packed_stress<Dim>(rows, i, S::stress, ti);
         bool ri_zero = true;
@@ -124,9 +125,10 @@ void compute_standard_sph_rates(const ExecSpace& exec, const NeighbourList<Memor
                 rsum[a][b] = ri[a][b] + rj;
                 zero = zero && rj == 0;
               }
-            if (!zero) artificial_stress.accumulate(r2, rsum, m_j, dw, acc);
+            if (!zero) as_pairs.accumulate(r2, rsum, m_j, dw, acc);
           }
         }
+        (void)as_pairs;
         Real si[Dim][Dim];
         load_stress_matrix<Dim>(stress, i, si);
         boundary.node_terms(wall_params, i, si, rho_i, ui, acc, grad);

@@ -78,6 +78,9 @@ void pack_standard_sph_sources(const ExecSpace& exec, const MovingParticles<Dim,
   const auto density = nodes.density;
   Kokkos::parallel_for(
       "spsph::pack_standard_sph_sources", Kokkos::RangePolicy<ExecSpace>(exec, 0, n), KOKKOS_LAMBDA(const int j) {
+        // Named before the `if constexpr` below: nvcc refuses a first capture inside one.
+        const bool pack_r = with_r;
+        const Real epsilon = artificial_stress_epsilon;
         const Real m = mass(j), rho = density(j);
         rows(j, S::mass) = m;
         rows(j, S::volume) = m / rho;
@@ -89,13 +92,14 @@ void pack_standard_sph_sources(const ExecSpace& exec, const MovingParticles<Dim,
         for (int a = 0; a < Dim; ++a)
           for (int b = a; b < Dim; ++b) rows(j, S::stress + packed_stress_index<Dim>(a, b)) = s[a][b] * scale;
         if constexpr (Dim <= 2) {
-          if (with_r) {
+          if (pack_r) {
             Real r[Dim][Dim];
-            artificial_stress<Dim>(s, rho, artificial_stress_epsilon, r);
+            artificial_stress<Dim>(s, rho, epsilon, r);
             for (int a = 0; a < Dim; ++a)
               for (int b = a; b < Dim; ++b) rows(j, S::artificial_stress + packed_stress_index<Dim>(a, b)) = r[a][b];
           }
         }
+        (void)pack_r, (void)epsilon;  // unused in 3D
       });
 }
 
