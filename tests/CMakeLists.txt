@@ -99,6 +99,10 @@ add_test(NAME app.cases_lists_bundled COMMAND spsph cases)
 set_tests_properties(app.cases_lists_bundled PROPERTIES PASS_REGULAR_EXPRESSION "slope_viscoplastic_std" LABELS app)
 add_test(NAME app.validate_bundled COMMAND spsph validate slope_elastic_std)
 set_tests_properties(app.validate_bundled PROPERTIES PASS_REGULAR_EXPRESSION "ok \\(2D, 441 nodes" LABELS app)
+# The benchmark cases (bench/cases/) stay valid: bench/pysph_rings.sh runs rings_pysph.toml.
+add_test(NAME app.validate_bench_rings COMMAND spsph validate ${PROJECT_SOURCE_DIR}/bench/cases/rings_pysph.toml)
+set_tests_properties(app.validate_bench_rings PROPERTIES PASS_REGULAR_EXPRESSION "ok \\(2D, at most 51200 nodes \\(clipped"
+                                                          LABELS app)
 # A run's HDF5 file lists every field with h5ls (ParaView opens the .xmf beside it).
 add_test(NAME app.run_default_case_output
          COMMAND ${CMAKE_COMMAND} -DSPSPH=$<TARGET_FILE:spsph> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/default_case_out
