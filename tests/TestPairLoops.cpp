@@ -178,11 +178,13 @@ std::vector<Real> pair_loop_fingerprint() {
 template <int Dim>
 void expect_backends_bitwise_equal() {
 #if defined(KOKKOS_ENABLE_SERIAL) && defined(KOKKOS_ENABLE_OPENMP)
+  // With one OpenMP thread the comparison would be Serial against Serial in disguise.
+  if (Kokkos::OpenMP().concurrency() < 2)
+    GTEST_SKIP() << "needs 2 or more OpenMP threads (OMP_NUM_THREADS), has " << Kokkos::OpenMP().concurrency();
   const auto serial = pair_loop_fingerprint<Dim, Kokkos::Serial>();
   const auto openmp = pair_loop_fingerprint<Dim, Kokkos::OpenMP>();
   ASSERT_EQ(serial.size(), openmp.size());
   EXPECT_EQ(std::memcmp(serial.data(), openmp.data(), serial.size() * sizeof(Real)), 0);
-  EXPECT_GT(Kokkos::OpenMP().concurrency(), 0);
 #else
   GTEST_SKIP() << "needs both the Serial and OpenMP backends";
 #endif
