@@ -60,7 +60,7 @@ void compute_artificial_stress(const ExecSpace& exec, const StressView& stress,
 
 /// f^n for f in (0, 1]: by repeated squaring when n is a whole or half-whole number (the thesis's
 /// 2.5, Gray et al.'s 4: f^2 sqrt(f), f^4), else pow. Within a few ulp of pow and several times
-/// faster (pow per pair was the cost of the factor pass).
+/// faster (pow per tensile pair and stage dominated the artificial-stress term's cost).
 struct KernelRatioPower {
   Real exponent = 1;
   int whole = 1;      // floor(n) when n is a multiple of 1/2 below 64, else -1 (use pow)

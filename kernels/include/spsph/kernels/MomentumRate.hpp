@@ -85,11 +85,18 @@ KOKKOS_INLINE_FUNCTION void accumulate_momentum_pair(const MomentumParameters<Di
   }
 }
 
-/// The body force and damping terms, added once per node.
+/// The body force and damping terms, added once per node with velocity u_i.
+template <int Dim>
+KOKKOS_INLINE_FUNCTION void finish_acceleration(const MomentumParameters<Dim>& params, const Vec<Dim>& ui,
+                                                Real (&acc)[Dim]) {
+  for (int a = 0; a < Dim; ++a) acc[a] += params.body_force[a] - params.damping * ui[a];
+}
 template <int Dim, class VelocityView>
 KOKKOS_INLINE_FUNCTION void finish_acceleration(const MomentumParameters<Dim>& params, const VelocityView& velocity,
                                                 int i, Real (&acc)[Dim]) {
-  for (int a = 0; a < Dim; ++a) acc[a] += params.body_force[a] - params.damping * velocity(i, a);
+  Vec<Dim> ui;
+  for (int d = 0; d < Dim; ++d) ui[d] = velocity(i, d);
+  finish_acceleration<Dim>(params, ui, acc);
 }
 
 }  // namespace spsph

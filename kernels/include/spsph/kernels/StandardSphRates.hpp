@@ -14,6 +14,7 @@
 #include <spsph/kernels/PairKernelCache.hpp>
 #include <spsph/kernels/ParticleViews.hpp>
 #include <spsph/kernels/StandardSphSources.hpp>
+#include <spsph/kernels/VelocityGradient.hpp>
 
 #include <stdexcept>
 #include <string>
@@ -95,11 +96,9 @@ void compute_standard_sph_rates(const ExecSpace& exec, const NeighbourList<Memor
               for (int c = 0; c < Dim; ++c) dwc[b] += dw[c] * ci[c][b];
           }
           const Real m_j = rows(j, S::mass), v_j = rows(j, S::volume);
-          // Eq. (4.18): grad u_i = sum_j V_j (u_j - u_i) (x) grad W_ij
-          for (int a = 0; a < Dim; ++a) {
-            const Real du = v_j * -uij[a];
-            for (int b = 0; b < Dim; ++b) grad[a][b] += du * dwc[b];
-          }
+          Vec<Dim> uji;
+          for (int d = 0; d < Dim; ++d) uji[d] = -uij[d];
+          accumulate_velocity_gradient_pair<Dim>(v_j, uji, dwc, grad);  // Eq. (4.18)
           load_packed_stress<Dim>(rows, j, S::stress, tj);
           if (difference_form) {
             const Real factor = v_j * inv_rho_i;
@@ -132,7 +131,7 @@ void compute_standard_sph_rates(const ExecSpace& exec, const NeighbourList<Memor
         Real si[Dim][Dim];
         load_stress_matrix<Dim>(stress, i, si);
         boundary.node_terms(wall_params, i, si, rho_i, ui, acc, grad);
-        for (int a = 0; a < Dim; ++a) acc[a] += params.body_force[a] - params.damping * ui[a];  // + b - mu_d u_i
+        finish_acceleration<Dim>(params, ui, acc);
         for (int a = 0; a < Dim; ++a) {
           acceleration(i, a) = acc[a];
           for (int b = 0; b < Dim; ++b) velocity_gradient(i, a, b) = grad[a][b];
