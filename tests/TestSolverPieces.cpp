@@ -100,6 +100,23 @@ TEST(CspmCorrection, MakesLinearVelocityGradientsExactEverywhere) {
   EXPECT_GT(raw_error, 0.05);  // uncorrected: truncated support at the boundary
 }
 
+TEST(ArtificialViscosity, MatchesEquations471To473) {
+  // Eqs. (4.71)-(4.73) as printed: phi = h u.x / (r^2 + 0.01 h^2), rho_bar = (rho_i + rho_j) / 2,
+  // Pi = (-alpha c phi + beta phi^2) / rho_bar; over a range of approach speeds, distances and
+  // densities (the one-division form must agree within round-off).
+  const double h = 0.048, c = 600, alpha = 0.1, beta = 0.1;
+  for (double u_dot_x : {-1e-9, -3e-4, -0.02, -1.5, -40.0})
+    for (double r : {0.0, 0.01, 0.04, 0.096})
+      for (double rho_j : {1000.0, 1850.0, 2650.0}) {
+        const double rho_i = 1850, r2 = r * r;
+        const double phi = h * u_dot_x / (r2 + 0.01 * h * h);
+        const double expected = (-alpha * c * phi + beta * phi * phi) / (0.5 * (rho_i + rho_j));
+        const double pi = spsph::artificial_viscosity(u_dot_x, r2, h, c, rho_i, rho_j, alpha, beta);
+        EXPECT_NEAR(pi, expected, 1e-14 * std::abs(expected)) << "u.x " << u_dot_x << ", r " << r;
+        EXPECT_GT(pi, 0.0);
+      }
+}
+
 TEST(ArtificialViscosity, OnlyActsOnApproachingPairsAndDissipates) {
   // Pi_ij >= 0 for approaching pairs, 0 when separating (Eq. (4.71)).
   EXPECT_GT(spsph::artificial_viscosity(-1.0, 0.01, 0.1, 100, 2000, 2000, 1, 1), 0.0);

@@ -184,6 +184,19 @@ TEST(StandardSphRates, SourcesPackedForTheOtherFormAreRefused) {
   EXPECT_THROW(
       spsph::compute_standard_sph_rates(exec, list, pairs, sources, stress, params, none, spsph::node_rates(grad, acc)),
       std::invalid_argument);
+  // CSPM's difference form without its correction matrices (the loop is compiled per form: both
+  // or neither) is refused too, and so is a correction with the symmetric form.
+  params.cspm = true;
+  EXPECT_THROW(
+      spsph::compute_standard_sph_rates(exec, list, pairs, sources, stress, params, none, spsph::node_rates(grad, acc)),
+      std::invalid_argument);
+  spsph::TensorField<2, MS> correction("L", nodes.size());
+  spsph::pack_standard_sph_sources(exec, spsph::moving_particles(nodes.velocity, nodes.mass, nodes.density), stress,
+                                   false, 0.0, sources);
+  params.cspm = false;
+  EXPECT_THROW(spsph::compute_standard_sph_rates(exec, list, pairs, sources, stress, params, correction,
+                                                 spsph::node_rates(grad, acc)),
+               std::invalid_argument);
 }
 
 }  // namespace
