@@ -6,7 +6,8 @@
 #   ./ci/test.sh                 the openmp preset (Release, Serial+OpenMP backends under test)
 #   ./ci/test.sh serial          ... or serial / debug (ASan+UBSan)
 #   ./ci/test.sh --with-cases    also the whole-case runs (ctest -L case: collapses, slopes, water and
-#                                debris flow against the thesis; over an hour on 2 cores)
+#                                debris flow against the thesis; over an hour on 2 cores) and the
+#                                validation report's assertions (-L validation, tools/validate_all.py)
 #
 # Left out by default because CI must finish in 90 minutes on a 2-core machine and the whole-case
 # runs alone take longer; the golden runs (label `golden`) still catch any change in their output.
@@ -39,7 +40,7 @@ echo "== build"
 cmake --build "build/$preset" -j "$jobs"
 t1=$(date +%s)
 echo "== built in $((t1 - t0)) s; test$([ $with_cases = 1 ] && echo ", whole-case runs included" || echo " (without the whole-case runs: --with-cases)")"
-exclude=(-LE '^case$')
+exclude=(-LE '^(case|validation)$')
 [ $with_cases = 1 ] && exclude=()
 # Two OpenMP threads on this 2-core machine; determinism tests set their own counts.
 # Passive waiting: ctest runs two test processes at once on two cores, and spinning OpenMP threads

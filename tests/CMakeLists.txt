@@ -192,6 +192,14 @@ endif()
 
 # The water phase (thesis Chapter 8) on whole cases: still water stays hydrostatic, and the water
 # column's surge front and height against Martin & Moyce's (1952) experiment (tests/water/).
+# The validation report's assertions (tools/validate_all.py, coarse mode: docs/validation.md's
+# studies against their outside references; tens of minutes). Label `validation`, left out of
+# ci/test.sh by default like `case` (--with-cases runs both). Writes the report into the build tree.
+add_test(NAME validation.coarse
+         COMMAND ${spsph_python3} ${PROJECT_SOURCE_DIR}/tools/validate_all.py --check --build ${PROJECT_BINARY_DIR}
+                 --doc ${CMAKE_CURRENT_BINARY_DIR}/validation/validation.md
+                 --work ${CMAKE_CURRENT_BINARY_DIR}/validation-work)
+set_tests_properties(validation.coarse PROPERTIES LABELS validation SKIP_RETURN_CODE 77 TIMEOUT 5400)
 add_test(NAME water.hydrostatic_tank
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/water/run_case_check.sh $<TARGET_FILE:spsph>
                  ${PROJECT_SOURCE_DIR}/cases/water_tank_hydrostatic.toml ${CMAKE_CURRENT_BINARY_DIR}/water_tank_out

@@ -45,22 +45,28 @@ double surface_difference(const spsph::io::RunSummary& a, const spsph::io::RunSu
 }
 
 constexpr double dx = 0.08;
-// References: the full-resolution runs (dx = 0.04 m, cases/collapse_*.toml, 2.5 s), measured
-// 2026-12-12 (issue 5's closing note). The coarse run-out is held within the stated tolerance of
-// the fine one; Standard SPH's front moves further at dx = 0.04 m (0.81 m against 0.56 m).
-constexpr int CLUMPED_STD_MIN = 4;               // coarse: 10 nodes paired closer than dx/2 (fine: 28)
-constexpr double RUNOUT_COHESIVE = 0.81;         // fine Standard SPH
-constexpr double RUNOUT_COHESIVE_TOL = 0.32;     // 4 coarse dx
-constexpr double RUNOUT_COHESIVE_SP = 0.50;      // fine outside IIB velocity-vector
-constexpr double RUNOUT_COHESIVE_SP_TOL = 0.08;  // 1 coarse dx
-constexpr double STOP_TOL = 0.2;                 // s; fine: 1.45 s, coarse 1.35 s
+// Two kinds of reference, kept apart:
+// - From the thesis (validation): fractures without treatment and none with artificial stress or
+//   Stress-Particle SPH (Figs. 5.18-5.23), the stop time of about 1.4 s (Sections 5.5.1, 6.4.2).
+// - REGRESSION checks, not validation: the thesis quotes no run-out for these cases, so the run-out
+//   bands below are our own full-resolution runs (dx = 0.04 m, cases/collapse_*.toml, 2.5 s,
+//   measured 2026-12-12, issue 5's closing note), widened by a few coarse dx. They catch a change of
+//   behaviour, not an error against an outside reference (the coarse Standard SPH run-out sits
+//   0.25 m from the fine one: 0.56 against 0.81 m). tools/validate_all.py reports the thesis's
+//   quantities beside ours in docs/validation.md.
+constexpr int CLUMPED_STD_MIN = 4;                          // coarse: 10 nodes paired closer than dx/2 (fine: 28)
+constexpr double REGRESSION_RUNOUT_COHESIVE = 0.81;         // fine Standard SPH
+constexpr double REGRESSION_RUNOUT_COHESIVE_TOL = 0.32;     // 4 coarse dx
+constexpr double REGRESSION_RUNOUT_COHESIVE_SP = 0.50;      // fine outside IIB velocity-vector
+constexpr double REGRESSION_RUNOUT_COHESIVE_SP_TOL = 0.08;  // 1 coarse dx
+constexpr double STOP_TOL = 0.2;                            // s; fine: 1.45 s, coarse 1.35 s
 // Non-cohesive: the fine outside IIB run goes 3.53 m (coarse 3.60 m). Standard SPH sheds a tail one
 // node thick along the floor whose reach grows with resolution (fine 4.65 m, coarse 3.71 m), so
 // its run-out and the velocity-vector one's are only held within a looser band of the fine IIB's.
-constexpr double RUNOUT_NONCOHESIVE = 3.53;
-constexpr double RUNOUT_NONCOHESIVE_TOL = 0.24;       // 3 coarse dx, outside IIB
-constexpr double RUNOUT_NONCOHESIVE_TAIL_TOL = 0.64;  // 8 coarse dx, Standard SPH and velocity-vector
-constexpr double SURFACE_TOL = 0.1;                   // m, RMS over the common x bins (measured 0.05 for IIB)
+constexpr double REGRESSION_RUNOUT_NONCOHESIVE = 3.53;
+constexpr double REGRESSION_RUNOUT_NONCOHESIVE_TOL = 0.24;       // 3 coarse dx, outside IIB
+constexpr double REGRESSION_RUNOUT_NONCOHESIVE_TAIL_TOL = 0.64;  // 8 coarse dx, Standard SPH and velocity-vector
+constexpr double SURFACE_TOL = 0.1;  // m, RMS over the common x bins (measured 0.05 for IIB)
 
 // ---- cohesive soil (c = 5 kPa) ------------------------------------------------------------------
 
@@ -73,7 +79,7 @@ TEST(CohesiveCollapse, StandardSphWithoutTreatmentClumpsAndArtificialStressDoesN
   EXPECT_EQ(metric(treated, "clumped_nodes_max"), 0) << "artificial stress should keep nodes apart";
   // Both fail along a band from the toe (thesis Fig. 5.18).
   for (const auto* s : {&plain, &treated}) {
-    EXPECT_NEAR(metric(*s, "runout"), RUNOUT_COHESIVE, RUNOUT_COHESIVE_TOL);
+    EXPECT_NEAR(metric(*s, "runout"), REGRESSION_RUNOUT_COHESIVE, REGRESSION_RUNOUT_COHESIVE_TOL);
   }
 }
 
@@ -83,7 +89,7 @@ TEST(CohesiveCollapse, StressParticleVelocityVectorDoesNotFractureAndStops) {
   EXPECT_EQ(metric(s, "fracture_gaps_max"), 0);
   // Thesis (Sections 5.5.1, 6.4.2): the material stops at about 1.4 s.
   EXPECT_NEAR(metric(s, "stop_time"), 1.4, STOP_TOL);
-  EXPECT_NEAR(metric(s, "runout"), RUNOUT_COHESIVE_SP, RUNOUT_COHESIVE_SP_TOL);
+  EXPECT_NEAR(metric(s, "runout"), REGRESSION_RUNOUT_COHESIVE_SP, REGRESSION_RUNOUT_COHESIVE_SP_TOL);
 }
 
 // ---- non-cohesive soil (c = 0) ------------------------------------------------------------------
@@ -96,9 +102,9 @@ TEST(NonCohesiveCollapse, StandardAndOutsideApproachFreeSurfacesMatch) {
           .result.summary;
   EXPECT_LT(surface_difference(standard, follow, dx), SURFACE_TOL);
   EXPECT_LT(surface_difference(standard, vector, dx), SURFACE_TOL);
-  EXPECT_NEAR(metric(follow, "runout"), RUNOUT_NONCOHESIVE, RUNOUT_NONCOHESIVE_TOL);
+  EXPECT_NEAR(metric(follow, "runout"), REGRESSION_RUNOUT_NONCOHESIVE, REGRESSION_RUNOUT_NONCOHESIVE_TOL);
   for (const auto* s : {&standard, &vector})
-    EXPECT_NEAR(metric(*s, "runout"), RUNOUT_NONCOHESIVE, RUNOUT_NONCOHESIVE_TAIL_TOL);
+    EXPECT_NEAR(metric(*s, "runout"), REGRESSION_RUNOUT_NONCOHESIVE, REGRESSION_RUNOUT_NONCOHESIVE_TAIL_TOL);
   // All three come to rest (kinetic energy below 1e-3 of its peak) at about 2 s (fine IIB: 2.16 s).
   for (const auto* s : {&standard, &follow, &vector}) EXPECT_NEAR(metric(*s, "stop_time"), 2.0, 0.3);
 }
@@ -114,7 +120,7 @@ TEST(NonCohesiveCollapse, ThreeStressPointsPerNodeFollowStandardSph) {
           .result.summary;
   EXPECT_EQ(iiia.n_stress_points, 3u * 50 * 25);
   EXPECT_LT(surface_difference(standard, iiia, dx), SURFACE_TOL);
-  EXPECT_NEAR(metric(iiia, "runout"), RUNOUT_NONCOHESIVE, RUNOUT_NONCOHESIVE_TOL);
+  EXPECT_NEAR(metric(iiia, "runout"), REGRESSION_RUNOUT_NONCOHESIVE, REGRESSION_RUNOUT_NONCOHESIVE_TOL);
   EXPECT_NEAR(metric(iiia, "stop_time"), 2.0, 0.3);
 }
 

@@ -1,0 +1,327 @@
+#!/usr/bin/python3
+"""Regenerates docs/validation.md: every validation study, its reference, what we measure, the
+tolerance and the verdict, with the plots under docs/validation/.
+
+    tools/validate_all.py                 coarse versions of the cases (tens of minutes on 2 cores)
+    tools/validate_all.py --full          the thesis's resolutions (hours)
+    tools/validate_all.py --only collapse_cohesive,material_point_paths
+    tools/validate_all.py --check --doc build/openmp/validation.md   (ctest label `validation`)
+
+The document is generated, never edited by hand: it records the date, machine, commit and mode
+it was made with. A study's verdict is PASS when every asserted row holds, FAIL otherwise; rows
+without a tolerance are reported (`info`), not asserted. --check exits 1 when any study fails.
+Needs Debian's python3 with numpy, h5py and matplotlib (ci/bootstrap.sh installs them) and a
+built tree (--build, default build/openmp) with the `spsph` app and the test binaries.
+"""
+
+import argparse
+import csv
+import datetime
+import json
+import os
+import platform
+import re
+import subprocess
+import sys
+import time
+
+ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+
+
+class Row:
+    """One measured quantity: `tolerance` None means reported, not asserted."""
+
+    def __init__(self, quantity, measured, reference, source, tolerance=None, ok=None):
+        self.quantity, self.measured, self.reference = quantity, measured, reference
+        self.source, self.tolerance, self.ok = source, tolerance, ok
+
+    def verdict(self):
+        return "info" if self.ok is None else ("pass" if self.ok else "**FAIL**")
+
+
+class Context:
+    def __init__(self, args):
+        self.args = args
+        self.spsph = os.path.join(args.build, "apps", "spsph")
+        self.work = args.work
+        self.figures = os.path.join(os.path.dirname(os.path.abspath(args.doc)), "validation")
+        os.makedirs(self.work, exist_ok=True)
+        os.makedirs(self.figures, exist_ok=True)
+
+    def run_case(self, case, name, sets=()):
+        """Runs a bundled case (or a path) into work/NAME; returns the output directory."""
+        out = os.path.join(self.work, name)
+        cmd = [self.spsph, "run", case, "--out", out, "--overwrite", "--quiet", "--threads", str(self.args.threads)]
+        for s in sets:
+            cmd += ["--set", s]
+        env = dict(os.environ, OMP_WAIT_POLICY="passive", OMP_PROC_BIND="false")
+        t0 = time.time()
+        proc = subprocess.run(cmd, env=env, capture_output=True, text=True)
+        if proc.returncode != 0:
+            raise RuntimeError("%s failed (%d):\n%s%s" % (" ".join(cmd), proc.returncode, proc.stdout, proc.stderr))
+        print("  ran %s in %.0f s" % (name, time.time() - t0), flush=True)
+        return out
+
+    def figure(self, name):
+        return os.path.join(self.figures, name)
+
+
+def summary(out):
+    with open(os.path.join(out, "summary.json")) as f:
+        return json.load(f)
+
+
+def final_free_surface(out):
+    """(x, height) of the last time in free_surface.csv."""
+    rows = list(csv.DictReader(open(os.path.join(out, "free_surface.csv"))))
+    last = max(float(r["time"]) for r in rows)
+    pts = [(float(r["x"]), float(r["height"])) for r in rows if float(r["time"]) == last]
+    return last, sorted(pts)
+
+
+def front_height(points, dx):
+    """Height of the material front: the top of the free surface over the front-most 10 dx of the
+    deposit, i.e. the crest of the material that has moved out, read off the final profile. The
+    thesis does not define it (shared/spec/cases-ch5-6.md, 5a); this is our definition."""
+    front = max(x for x, _ in points)
+    return max(h for x, h in points if x >= front - 10 * dx), front
+
+
+# ---------------------------------------------------------------------------------------------
+# Studies. Each returns (rows, text): rows for the table, text (markdown) around it.
+
+
+def material_point_bounds():
+    """Per plastic path: half of the reference's largest change over one solver step, of the stress
+    (relative to the path's stress scale) and of the plastic strain; the bound the test asserts."""
+    paths = {}
+    for line in open(os.path.join(ROOT, "tests", "data", "material_point_paths.csv")):
+        f = line.strip().split(",")
+        if f[0] == "ref":
+            paths.setdefault(f[1], []).append([float(v) for v in f[2:]])
+    bounds = {}
+    for name, rows in paths.items():
+        scale = max(abs(v) for r in rows for v in r[1:5])
+        ds = max(abs(b[c] - a[c]) / (b[0] - a[0]) for a, b in zip(rows, rows[1:]) for c in range(1, 5))
+        de = max(abs(b[5] - a[5]) / (b[0] - a[0]) for a, b in zip(rows, rows[1:]))
+        bounds[name] = (0.5 * ds / scale, 0.5 * de)
+    return bounds
+
+
+def study_material_point_paths(ctx):
+    binary = os.path.join(ctx.args.build, "tests", "TestMaterialPointPaths")
+    report = os.path.join(ctx.work, "material_point_paths.json")
+    proc = subprocess.run([binary, "--gtest_output=json:" + report], capture_output=True, text=True)
+    results = {}
+    for suite in json.load(open(report))["testsuites"]:
+        for t in suite["testsuite"]:
+            results[t["name"]] = not t.get("failures")
+    pattern = re.compile(r"^(\w+), dt / (\d+), (\d+) carriers: stress error (\S+) of (\S+) Pa, "
+                         r"plastic strain error (\S+) of (\S+)$")
+    bounds = material_point_bounds()
+    seen, rows = set(), []
+    for line in proc.stdout.splitlines():
+        m = pattern.match(line.strip())
+        if not m or m.group(2) != "1":
+            continue
+        name, carriers = m.group(1), int(m.group(3))
+        method = "Standard SPH" if carriers == 25 else "Stress-Particle SP2"
+        if (name, method) in seen:
+            continue
+        seen.add((name, method))
+        stress_err, plastic_err = float(m.group(4)), float(m.group(6))
+        if name.startswith("rotation"):
+            rows.append(Row("%s, %s: max stress error / stress scale" % (name, method), m.group(4), "0",
+                            "R sigma_0 R^T (analytic)", "1e-8 (RK4)", stress_err < 1e-8))
+            continue
+        stress_bound, plastic_bound = bounds[name]
+        ref = "numpy, Heun, dt/100"
+        rows.append(Row("%s, %s: max stress error / stress scale" % (name, method), m.group(4), "0", ref,
+                        "%.1e (half a step's change)" % stress_bound, stress_err < stress_bound))
+        rows.append(Row("%s, %s: plastic strain error (final eps_p %s)" % (name, method, m.group(7)), m.group(6), "0",
+                        ref, "%.1e (half a step's change)" % plastic_bound, plastic_err < plastic_bound))
+    passed = sum(results.values())
+    rows.append(Row("tests of TestMaterialPointPaths passing", "%d / %d" % (passed, len(results)),
+                    "all", "tests/TestMaterialPointPaths.cpp", "all", passed == len(results) and proc.returncode == 0))
+    text = ("Material points driven through the solver's RK4 stages (every node's velocity held at "
+            "u = L (x - x_c), positions fixed, CSPM / MLS so that every carrier sees L exactly) along a rigid "
+            "rotation of a pre-stressed body, plane-strain biaxial compression and simple shear of a "
+            "Drucker-Prager soil (c = 5 kPa, phi = 25 deg, psi = 0 and 10 deg), against an independent numpy "
+            "integrator (`tests/reference/material_point_paths.py`, Heun sub-steps 100x smaller). The tolerances "
+            "(in the test) are RK4 accuracy on the rotation (1e-8 of the stress scale) and half of one step's "
+            "change where the yield onset falls inside a step (first order in dt; the test also halves dt "
+            "three times).")
+    return rows, text
+
+
+COLLAPSE_VARIANTS = {
+    # name: (coarse case, full case, --set overrides, label)
+    "std": ("collapse_cohesive_coarse", "collapse_cohesive", (), "Standard SPH, no treatment"),
+    "std_as": ("collapse_cohesive_coarse", "collapse_cohesive", ("method.artificial_stress.epsilon=0.5",),
+               "Standard SPH + artificial stress (eps = 0.5)"),
+    "iib": ("collapse_cohesive_coarse_sp", "collapse_cohesive_sp", (), "outside IIB, velocity vector"),
+}
+
+
+def study_collapse_cohesive(ctx):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    rows = []
+    dx = 0.04 if ctx.args.full else 0.08
+    fig, ax = plt.subplots(figsize=(8, 3.2))
+    for name, (coarse, full, sets, label) in COLLAPSE_VARIANTS.items():
+        out = ctx.run_case(full if ctx.args.full else coarse, "collapse_" + name, sets)
+        m = summary(out)["metrics"]
+        t_end, points = final_free_surface(out)
+        height, front = front_height(points, dx)
+        ax.plot([p[0] for p in points], [p[1] for p in points], label=label)
+        stop = m.get("stop_time")
+        cracked = (m.get("fracture_gaps_max") or 0) > 0 or (m.get("clumped_nodes_max") or 0) > 0
+        found = "yes: %d gap cells%s, %d nodes paired closer than dx/2%s" % (
+            m.get("fracture_gaps_max") or 0, " from %.2f s" % m["fracture_time"] if m.get("fracture_time") else "",
+            m.get("clumped_nodes_max") or 0, " from %.2f s" % m["clumping_time"] if m.get("clumping_time") else "")
+        if name == "std":
+            rows.append(Row(label + ": fractures or clumping", found if cracked else "no",
+                            "yes, fractures visible from 0.6 s", "thesis 5.5.1, Fig. 5.18", "yes", cracked))
+        else:
+            rows.append(Row(label + ": fractures or clumping", found if cracked else "no", "no",
+                            "thesis 5.5.1 (Figs. 5.19-5.23), 6.3", "no", not cracked))
+            rows.append(Row(label + ": stop time [s]", "%.2f" % stop if stop else "not stopped by %.1f s" % t_end,
+                            "1.4 (Bui et al. 2008: 2)", "thesis 5.5.1", "+-0.2 s", bool(stop) and abs(stop - 1.4) <= 0.2))
+            rows.append(Row(label + ": front height [m] (crest of the front-most 10 dx)", "%.2f" % height, "about 1.3",
+                            "spec 5a success criterion (thesis values withheld)", "+-%.2f m (1 dx)" % dx,
+                            abs(height - 1.3) <= dx))
+        rows.append(Row(label + ": run-out [m], front x [m]", "%.2f, %.2f" % (m["runout"], front), "-",
+                        "no number in the thesis", None))
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("free surface [m]")
+    ax.set_title("Cohesive collapse, final free surface (dx = %.2f m)" % dx)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(ctx.figure("collapse_cohesive_free_surface.png"), dpi=110)
+    plt.close(fig)
+    text = ("Thesis Section 5.5.1 (after Bui et al. 2008): a 4 m x 2 m Drucker-Prager block (c = 5 kPa, "
+            "phi = 25 deg, psi = 0) collapsing against a no-slip wall, %s. Stress-free start with full gravity. "
+            "Front height is defined here (the thesis does not): the highest point of the final free surface "
+            "over the front-most 10 dx of the deposit.\n\n![final free surfaces](validation/"
+            "collapse_cohesive_free_surface.png)" % ("dx = 0.04 m (the thesis's)" if ctx.args.full else
+                                                     "dx = 0.08 m (coarse; the thesis uses 0.04 m)"))
+    return rows, text
+
+
+def water_study(case_coarse, case_full, script, args_coarse, args_full, about):
+    def study(ctx):
+        out = ctx.run_case(case_full if ctx.args.full else case_coarse, os.path.basename(script)[:-3])
+        script_args = args_full if ctx.args.full else args_coarse
+        proc = subprocess.run([sys.executable, os.path.join(ROOT, "tests", "water", script), out, *script_args],
+                              capture_output=True, text=True)
+        lines = [l for l in proc.stdout.splitlines() if l.strip() and l.strip() not in ("PASS", "FAIL")]
+        rows = [Row("checks of `tests/water/%s`" % script, "exit %d" % proc.returncode, "exit 0", about, "all",
+                    proc.returncode == 0)]
+        text = "%s\n\n```\n%s\n```" % (about, "\n".join(lines[-25:]))
+        return rows, text
+
+    return study
+
+
+STUDIES = [
+    ("material_point_paths", "Material points along strain paths (RK4, return, Jaumann)", study_material_point_paths),
+    ("collapse_cohesive", "Cohesive soil collapse (thesis 5.5.1, 6.3)", study_collapse_cohesive),
+    ("water_tank_hydrostatic", "Hydrostatic tank (analytic)",
+     water_study("water_tank_hydrostatic", "water_tank_hydrostatic", "check_hydrostatic.py", [], [],
+                 "Still water after a gravity ramp: p_w = rho_w g (H - y) at every interior node (analytic).")),
+    ("water_column", "Water column collapse vs Martin & Moyce (1952)",
+     water_study("water_column_coarse", "water_column", "check_water_column.py", ["--dx", "0.04"], ["--dx", "0.01"],
+                 "Surge front and residual height against Martin & Moyce's Table 2 and Koshizuka & Oka (1996), "
+                 "dimensionless (published experiments).")),
+    ("submerged_soil", "Submerged elastic soil (thesis Eqs. (8.57)-(8.58))",
+     water_study("submerged_soil", "submerged_soil", "check_submerged_soil.py", ["--dx", "0.2"], ["--dx", "0.2"],
+                 "Pore pressure and effective stress of a soil layer under water against the analytic profiles "
+                 "(Stress-Particle soil, the thesis's dx = 0.2 m).")),
+]
+
+
+def machine():
+    cpu = "unknown CPU"
+    try:
+        for line in open("/proc/cpuinfo"):
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return "%s, %d cores (%s), %s" % (platform.node() or "host", os.cpu_count() or 0, cpu, platform.platform())
+
+
+def commit():
+    try:
+        rev = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True,
+                             text=True).stdout.strip()
+        dirty = subprocess.run(["git", "-C", ROOT, "status", "--porcelain", "--untracked-files=no"],
+                               capture_output=True, text=True).stdout.strip()
+        return rev + (" (with uncommitted changes)" if dirty else "")
+    except OSError:
+        return "unknown"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--full", action="store_true", help="the thesis's resolutions (hours)")
+    ap.add_argument("--only", default="", help="comma-separated study ids: " + ", ".join(s[0] for s in STUDIES))
+    ap.add_argument("--build", default=os.path.join(ROOT, "build", "openmp"), help="built tree (default build/openmp)")
+    ap.add_argument("--work", default=None, help="run directory (default BUILD/validation-work)")
+    ap.add_argument("--doc", default=os.path.join(ROOT, "docs", "validation.md"), help="document to write")
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--check", action="store_true", help="exit 1 when any study fails")
+    args = ap.parse_args()
+    args.work = args.work or os.path.join(args.build, "validation-work")
+    known = {s[0] for s in STUDIES}
+    only = [s for s in args.only.split(",") if s]
+    for s in only:
+        if s not in known:
+            ap.error("--only: unknown study '%s' (known: %s)" % (s, ", ".join(sorted(known))))
+    try:
+        import h5py, matplotlib, numpy  # noqa: F401  (the studies' checks and plots)
+    except ImportError as e:
+        print("validate_all.py: skipped: %s (Debian's python3-h5py, python3-matplotlib)" % e)
+        return 77
+    if not os.access(os.path.join(args.build, "apps", "spsph"), os.X_OK):
+        ap.error("--build: no spsph app in %s (build the project first)" % args.build)
+    ctx = Context(args)
+    started = time.time()
+    sections, failed = [], []
+    for sid, title, fn in STUDIES:
+        if only and sid not in only:
+            continue
+        print("== %s" % sid, flush=True)
+        t0 = time.time()
+        try:
+            rows, text = fn(ctx)
+        except Exception as e:  # a study that cannot run is a failure, reported as such
+            rows, text = [Row("study ran", "no: %s" % str(e).splitlines()[0], "yes", "-", "yes", False)], ""
+        ok = all(r.ok is not False for r in rows)
+        if not ok:
+            failed.append(sid)
+        table = ["| quantity | measured | reference | source | tolerance | verdict |", "| --- | --- | --- | --- | --- | --- |"]
+        for r in rows:
+            table.append("| %s | %s | %s | %s | %s | %s |" % (r.quantity, r.measured, r.reference, r.source,
+                                                              r.tolerance or "-", r.verdict()))
+        sections.append("## %s\n\n**%s** (%.0f s)\n\n%s\n\n%s\n" % (title, "PASS" if ok else "FAIL", time.time() - t0,
+                                                                 text, "\n".join(table)))
+        print("   %s" % ("PASS" if ok else "FAIL"), flush=True)
+    header = ("# Validation report\n\nGenerated by `tools/validate_all.py%s` (do not edit by hand) on %s UTC, "
+              "commit %s, %s mode, %d OpenMP threads, %.0f min in all, on %s.\n\n%s\n" %
+              (" --full" if args.full else "", datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M"), commit(),
+               "full (thesis resolutions)" if args.full else "coarse", args.threads, (time.time() - started) / 60,
+               machine(), "Studies failing: " + ", ".join(failed) if failed else "Every study passes."))
+    with open(args.doc, "w") as f:
+        f.write(header + "\n" + "\n".join(sections))
+    print("wrote %s" % args.doc)
+    return 1 if (args.check and failed) else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
