@@ -18,6 +18,7 @@ import argparse
 import csv
 import datetime
 import json
+import math
 import os
 import platform
 import re
@@ -154,6 +155,70 @@ def study_material_point_paths(ctx):
     return rows, text
 
 
+def bar_free_end_velocity(x, t, length=0.1333, v0=-5.0, c=math.sqrt(200e9 / 7833)):
+    """d'Alembert solution of the free-free bar with its left quarter at v0 (Section 5.2):
+    v = [V(x - ct) + V(x + ct)] / 2, V the even 2L-periodic extension of the initial velocity."""
+
+    def extension(y):
+        y = math.fmod(y, 2 * length)
+        y = y + 2 * length if y < 0 else y
+        y = 2 * length - y if y > length else y
+        return v0 if y < length / 4 else 0.0
+
+    return 0.5 * (extension(x - c * t) + extension(x + c * t))
+
+
+def study_bar(ctx):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    rows, curves, rms_of = [], {}, {}
+    for method, case in (("Standard SPH", "bar1d_dyka1995_std"), ("Stress-Particle (IIB)", "bar1d_dyka1995_sp")):
+        for moving in (False, True):
+            for h in (1.0, 1.2):
+                name = "bar_%s_%s_h%s" % (case.split("_")[-1], "moving" if moving else "fixed", h)
+                out = ctx.run_case(case, name, ("method.update_positions=%s" % str(moving).lower(),
+                                                "method.h_over_dx=%s" % h))
+                probes = list(csv.DictReader(open(os.path.join(out, "probes.csv"))))
+                t = [float(r["time"]) for r in probes]
+                u = [float(r["ux_x0"]) for r in probes]
+                rms = math.sqrt(sum((ui - bar_free_end_velocity(0.0, ti)) ** 2 for ti, ui in zip(t, u)) / len(t))
+                status = summary(out)["status"]
+                label = "%s, positions %s, h = %s dx" % (method, "moving" if moving else "fixed", h)
+                curves[label] = (t, u)
+                rms_of[(case.split("_")[-1], moving, h)] = rms
+                rows.append(Row(label + ": RMS error of u(0, t) over 120 us [m/s]%s" %
+                                ("" if status == "completed" else " (" + status + ")"), "%.3f" % rms, "0",
+                                "d'Alembert (analytic)", None))
+    fig, ax = plt.subplots(figsize=(8, 3.5))
+    tt = [k * 1e-7 for k in range(1201)]
+    ax.plot([1e6 * x for x in tt], [bar_free_end_velocity(0.0, x) for x in tt], "k-", lw=1, label="analytic")
+    for label, (t, u) in curves.items():
+        if "fixed" in label:
+            ax.plot([1e6 * x for x in t], u, lw=0.9, label=label)
+    ax.set_xlabel("t [us]")
+    ax.set_ylabel("u(0, t) [m/s]")
+    ax.set_title("1D bar (Dyka et al. 1995), free-end velocity, 41 nodes, positions fixed")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(ctx.figure("bar_free_end_velocity.png"), dpi=110)
+    plt.close(fig)
+    text = ("Thesis Section 5.2, Fig. 5.1 (Dyka et al. 1995): a steel bar, 41 nodes, its left quarter at -5 m/s, no "
+            "AV. The thesis shows Stress-Particle SPH tracking the analytic free-end velocity and Standard SPH "
+            "failing. We find them close: with fixed positions the RMS errors are %.2f (Standard) and %.2f m/s "
+            "(Stress-Particle) at h = dx, %.2f and %.2f m/s at h = 1.2 dx, which contradicts the figure. The dispersion analysis (`tests/TestBarDispersion.cpp`) says why: at h = dx "
+            "both schemes have the same phase error at moderate wavenumbers (omega / theta = 0.85 at k dx = 1), "
+            "and differ only at the shortest waves (k dx near pi: the stress-points propagate the odd-even mode, "
+            "omega / theta about 0.76, where Standard SPH's is about 0.14). The rows with moving positions and "
+            "h = 1.2 dx are the runs the issue asks for; none is asserted (no outside number to hold them to)."
+            "\n\n![free-end velocity](validation/bar_free_end_velocity.png)") % (
+                rms_of[("std", False, 1.0)], rms_of[("sp", False, 1.0)], rms_of[("std", False, 1.2)],
+                rms_of[("sp", False, 1.2)])
+    return rows, text
+
+
 COLLAPSE_VARIANTS = {
     # name: (coarse case, full case, --set overrides, label)
     "std": ("collapse_cohesive_coarse", "collapse_cohesive", (), "Standard SPH, no treatment"),
@@ -228,6 +293,7 @@ def water_study(case_coarse, case_full, script, args_coarse, args_full, about):
 
 
 STUDIES = [
+    ("bar_1d", "1D elastic bar (thesis 5.2, Fig. 5.1)", study_bar),
     ("material_point_paths", "Material points along strain paths (RK4, return, Jaumann)", study_material_point_paths),
     ("collapse_cohesive", "Cohesive soil collapse (thesis 5.5.1, 6.3)", study_collapse_cohesive),
     ("water_tank_hydrostatic", "Hydrostatic tank (analytic)",
