@@ -45,12 +45,17 @@ class Context:
         self.args = args
         self.spsph = os.path.join(args.build, "apps", "spsph")
         self.work = args.work
+        self.runs = {}
         self.figures = os.path.join(os.path.dirname(os.path.abspath(args.doc)), "validation")
         os.makedirs(self.work, exist_ok=True)
         os.makedirs(self.figures, exist_ok=True)
 
     def run_case(self, case, name, sets=()):
-        """Runs a bundled case (or a path) into work/NAME; returns the output directory."""
+        """Runs a bundled case (or a path) into work/NAME; returns the output directory. A run of
+        the same case with the same overrides earlier in this invocation is reused."""
+        key = (case, tuple(sets))
+        if key in self.runs:
+            return self.runs[key]
         out = os.path.join(self.work, name)
         cmd = [self.spsph, "run", case, "--out", out, "--overwrite", "--quiet", "--threads", str(self.args.threads)]
         for s in sets:
@@ -61,6 +66,7 @@ class Context:
         if proc.returncode != 0:
             raise RuntimeError("%s failed (%d):\n%s%s" % (" ".join(cmd), proc.returncode, proc.stdout, proc.stderr))
         print("  ran %s in %.0f s" % (name, time.time() - t0), flush=True)
+        self.runs[key] = out
         return out
 
     def figure(self, name):
@@ -277,6 +283,40 @@ def study_collapse_cohesive(ctx):
     return rows, text
 
 
+def study_collapse_sensitivity(ctx):
+    """What moves the cohesive collapse's front: the time step, a gravity ramp, continuity density."""
+    coarse, full, base_sets, label = COLLAPSE_VARIANTS["std_as"]
+    case = full if ctx.args.full else coarse
+    dx = 0.04 if ctx.args.full else 0.08
+    dt = 1.5e-5 if ctx.args.full else 1e-4
+    variants = [("as bundled (dt = %g s, full gravity from t = 0, constant density)" % dt, ()),
+                ("dt = %g s" % (dt / 2), ("time.dt=%g" % (dt / 2),)),
+                ("gravity ramped over 0.5 s", ("gravity.ramp_time=0.5",)),
+                ("continuity density", ('method.density="continuity"',))]
+    rows, base = [], None
+    for name, sets in variants:
+        out = ctx.run_case(case, "collapse_std_as" + ("" if not sets else "_" + re.sub(r"\W+", "_", sets[0])),
+                           base_sets + sets)
+        m = summary(out)["metrics"]
+        _, points = final_free_surface(out)
+        height, front = front_height(points, dx)
+        stop = m.get("stop_time")
+        values = (height, m["runout"], stop)
+        if base is None:
+            base = values
+        delta = "" if values is base else " (%+.3f m, %+.3f m)" % (height - base[0], m["runout"] - base[1])
+        rows.append(Row(name + ": front height, run-out [m]; stop time [s]",
+                        "%.3f, %.3f%s; %s" % (height, m["runout"], delta, "%.2f" % stop if stop else "not stopped"),
+                        "-", "thesis 5.5.1: density 'has little effect'", None))
+    text = ("Standard SPH + artificial stress (the thesis's comparison for Bui et al.), %s, one change at a time "
+            "against the bundled set-up; the differences to it in brackets. The thesis finds its material "
+            "deforming faster than Bui's and names RK4 against leapfrog, or extra damping such as a gravity ramp, "
+            "as possible causes; it says continuity density has little effect. Not yet run: a K0 geostatic initial "
+            "stress (the case format has no soil initial stress yet), the Stress-Particle variants, and dx = 0.04 / "
+            "0.02 m (`--full` runs dx = 0.04 m only)." % ("dx = 0.04 m" if ctx.args.full else "dx = 0.08 m (coarse)"))
+    return rows, text
+
+
 def water_study(case_coarse, case_full, script, args_coarse, args_full, about):
     def study(ctx):
         out = ctx.run_case(case_full if ctx.args.full else case_coarse, os.path.basename(script)[:-3])
@@ -296,6 +336,7 @@ STUDIES = [
     ("bar_1d", "1D elastic bar (thesis 5.2, Fig. 5.1)", study_bar),
     ("material_point_paths", "Material points along strain paths (RK4, return, Jaumann)", study_material_point_paths),
     ("collapse_cohesive", "Cohesive soil collapse (thesis 5.5.1, 6.3)", study_collapse_cohesive),
+    ("collapse_sensitivity", "Cohesive collapse: what moves the front", study_collapse_sensitivity),
     ("water_tank_hydrostatic", "Hydrostatic tank (analytic)",
      water_study("water_tank_hydrostatic", "water_tank_hydrostatic", "check_hydrostatic.py", [], [],
                  "Still water after a gravity ramp: p_w = rho_w g (H - y) at every interior node (analytic).")),
