@@ -162,10 +162,11 @@ spsph::NodeSet<2, MS> driven_nodes(const Path& p, spsph::NodeConstraints<2, MS>&
   return nodes;
 }
 
+/// The path's settings with dt = p.dt / refine.
 template <class Settings>
-Settings driven_settings(const Path& p) {
+Settings driven_settings(const Path& p, int refine) {
   Settings s;
-  s.dt = p.dt;
+  s.dt = p.dt / refine;
   s.smoothing_length = 1.2 * dx;
   s.update_positions = false;  // material points: the gradient, not the motion, is prescribed
   return s;
@@ -241,8 +242,7 @@ template <class Material>
 PathError run_standard(const Path& p, const Material& material, int refine = 1) {
   spsph::NodeConstraints<2, MS> constraints;
   auto nodes = driven_nodes(p, constraints);
-  auto settings = driven_settings<spsph::StandardSphSettings<2>>(p);
-  settings.dt /= refine;
+  auto settings = driven_settings<spsph::StandardSphSettings<2>>(p, refine);
   settings.cspm = true;  // exact gradients of a linear velocity field at every node
   using Phase = spsph::StandardSphPhase<2, Material, Kernel, Exec>;
   return run_path(
@@ -254,8 +254,7 @@ template <class Material>
 PathError run_stress_particle(const Path& p, const Material& material, int refine = 1) {
   spsph::NodeConstraints<2, MS> constraints;
   auto nodes = driven_nodes(p, constraints);
-  auto settings = driven_settings<spsph::StressParticleSettings<2>>(p);
-  settings.dt /= refine;
+  auto settings = driven_settings<spsph::StressParticleSettings<2>>(p, refine);
   settings.interpolation = spsph::InterpolationMethod::Mls;  // exact for a linear velocity field
   settings.cspm_velocity_gradient = true;
   using Phase = spsph::StressParticlePhase<2, Material, Kernel, Exec>;
