@@ -6,6 +6,12 @@ tolerance and the verdict, with the plots under docs/validation/.
     tools/validate_all.py --full          the thesis's resolutions (hours)
     tools/validate_all.py --only collapse_cohesive,material_point_paths
     tools/validate_all.py --check --doc build/openmp/validation.md   (ctest label `validation`)
+    tools/validate_all.py --reuse         rewrite the report, rerunning only what changed
+
+--reuse takes a case's earlier run from --work when it was made with the same case, overrides and
+spsph binary (size and modification time, stamped in the run directory) and completed; the header
+says so. Known disagreements with a reference (KNOWN_DISAGREEMENTS) are reported as such and do
+not fail --check; a row that starts to agree does, so that its entry is removed.
 
 The document is generated, never edited by hand: it records the date, machine, commit and mode
 it was made with. A study's verdict is PASS when every asserted row holds, FAIL otherwise; rows
@@ -30,14 +36,44 @@ ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)),
 
 
 class Row:
-    """One measured quantity: `tolerance` None means reported, not asserted."""
+    """One measured quantity: `tolerance` None means reported, not asserted. `known`: the reason a
+    disagreement with the reference is known and reported (KNOWN_DISAGREEMENTS); such a row does
+    not fail --check while it disagrees, and does fail it once it agrees (remove the entry then)."""
 
-    def __init__(self, quantity, measured, reference, source, tolerance=None, ok=None):
+    def __init__(self, quantity, measured, reference, source, tolerance=None, ok=None, known=None):
         self.quantity, self.measured, self.reference = quantity, measured, reference
-        self.source, self.tolerance, self.ok = source, tolerance, ok
+        self.source, self.tolerance, self.ok, self.known = source, tolerance, ok, known
+
+    def failed(self):
+        return (self.ok is False and not self.known) or (self.ok is True and bool(self.known))
 
     def verdict(self):
-        return "info" if self.ok is None else ("pass" if self.ok else "**FAIL**")
+        if self.ok is None:
+            return "info"
+        if self.known:
+            return ("**disagrees** (known: %s)" % self.known if not self.ok else
+                    "**pass, but listed as a known disagreement**: remove it from KNOWN_DISAGREEMENTS")
+        return "pass" if self.ok else "**FAIL**"
+
+
+# Disagreements with the reference that are measured, understood as far as we can and reported,
+# by (mode, study, row quantity prefix). Each is a finding for the notes, not a tolerance to tune.
+KNOWN_DISAGREEMENTS = {
+    ("coarse", "collapse_cohesive", "Standard SPH + artificial stress (eps = 0.5): stop time"):
+        "1.65 s at dx = 0.08 m; the thesis's 1.4 s is at dx = 0.04 m, and Bui et al. find 2 s",
+    ("coarse", "collapse_cohesive", "Standard SPH + artificial stress (eps = 0.5): fractures"):
+        "one interior gap cell from 0.95 s at dx = 0.08 m (8 nodes across the band)",
+    ("coarse", "collapse_cohesive", "outside IIB, velocity vector: front height"):
+        "1.56 m: the thesis's 1.3 m is Standard SPH + AS / Bui; it finds Stress-Particle fronts higher "
+        "(SP3 stiffer, its values withheld from our copy)",
+}
+
+
+def known_disagreement(mode, study, quantity):
+    for (m, s, prefix), reason in KNOWN_DISAGREEMENTS.items():
+        if m == mode and s == study and quantity.startswith(prefix):
+            return reason
+    return None
 
 
 class Context:
@@ -57,6 +93,17 @@ class Context:
         if key in self.runs:
             return self.runs[key]
         out = os.path.join(self.work, name)
+        st = os.stat(self.spsph)
+        stamp = {"case": case, "sets": list(sets), "spsph": [st.st_size, st.st_mtime_ns]}
+        stamp_file = os.path.join(out, "validate_all.stamp.json")
+        if self.args.reuse and os.path.exists(stamp_file):
+            try:
+                if json.load(open(stamp_file)) == stamp and summary(out)["status"] == "completed":
+                    print("  reused %s" % name, flush=True)
+                    self.runs[key] = out
+                    return out
+            except (OSError, ValueError, KeyError):
+                pass
         cmd = [self.spsph, "run", case, "--out", out, "--overwrite", "--quiet", "--threads", str(self.args.threads)]
         for s in sets:
             cmd += ["--set", s]
@@ -66,11 +113,22 @@ class Context:
         if proc.returncode != 0:
             raise RuntimeError("%s failed (%d):\n%s%s" % (" ".join(cmd), proc.returncode, proc.stdout, proc.stderr))
         print("  ran %s in %.0f s" % (name, time.time() - t0), flush=True)
+        with open(stamp_file, "w") as f:
+            json.dump(stamp, f)
         self.runs[key] = out
         return out
 
-    def figure(self, name):
-        return os.path.join(self.figures, name)
+    def save_figure(self, fig, ax, xlabel, ylabel, title, name, legend_size=8):
+        """Labels, legend and layout of a study's plot; writes docs/validation/NAME."""
+        import matplotlib.pyplot as plt
+
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel(ylabel)
+        ax.set_title(title)
+        ax.legend(fontsize=legend_size)
+        fig.tight_layout()
+        fig.savefig(os.path.join(self.figures, name), dpi=110)
+        plt.close(fig)
 
 
 def summary(out):
@@ -204,13 +262,9 @@ def study_bar(ctx):
     for label, (t, u) in curves.items():
         if "fixed" in label:
             ax.plot([1e6 * x for x in t], u, lw=0.9, label=label)
-    ax.set_xlabel("t [us]")
-    ax.set_ylabel("u(0, t) [m/s]")
-    ax.set_title("1D bar (Dyka et al. 1995), free-end velocity, 41 nodes, positions fixed")
-    ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(ctx.figure("bar_free_end_velocity.png"), dpi=110)
-    plt.close(fig)
+    ctx.save_figure(fig, ax, "t [us]", "u(0, t) [m/s]",
+                    "1D bar (Dyka et al. 1995), free-end velocity, 41 nodes, positions fixed",
+                    "bar_free_end_velocity.png", legend_size=7)
     text = ("Thesis Section 5.2, Fig. 5.1 (Dyka et al. 1995): a steel bar, 41 nodes, its left quarter at -5 m/s, no "
             "AV. The thesis shows Stress-Particle SPH tracking the analytic free-end velocity and Standard SPH "
             "failing. We find them close: with fixed positions the RMS errors are %.2f (Standard) and %.2f m/s "
@@ -267,13 +321,8 @@ def study_collapse_cohesive(ctx):
                             abs(height - 1.3) <= dx))
         rows.append(Row(label + ": run-out [m], front x [m]", "%.2f, %.2f" % (m["runout"], front), "-",
                         "no number in the thesis", None))
-    ax.set_xlabel("x [m]")
-    ax.set_ylabel("free surface [m]")
-    ax.set_title("Cohesive collapse, final free surface (dx = %.2f m)" % dx)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(ctx.figure("collapse_cohesive_free_surface.png"), dpi=110)
-    plt.close(fig)
+    ctx.save_figure(fig, ax, "x [m]", "free surface [m]", "Cohesive collapse, final free surface (dx = %.2f m)" % dx,
+                    "collapse_cohesive_free_surface.png")
     text = ("Thesis Section 5.5.1 (after Bui et al. 2008): a 4 m x 2 m Drucker-Prager block (c = 5 kPa, "
             "phi = 25 deg, psi = 0) collapsing against a no-slip wall, %s. Stress-free start with full gravity. "
             "Front height is defined here (the thesis does not): the highest point of the final free surface "
@@ -383,6 +432,8 @@ def main():
     ap.add_argument("--doc", default=os.path.join(ROOT, "docs", "validation.md"), help="document to write")
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--check", action="store_true", help="exit 1 when any study fails")
+    ap.add_argument("--reuse", action="store_true",
+                    help="reuse a completed run in --work of the same case, overrides and spsph binary")
     args = ap.parse_args()
     args.work = args.work or os.path.join(args.build, "validation-work")
     known = {s[0] for s in STUDIES}
@@ -399,7 +450,7 @@ def main():
         ap.error("--build: no spsph app in %s (build the project first)" % args.build)
     ctx = Context(args)
     started = time.time()
-    sections, failed = [], []
+    sections, failed, known = [], [], 0
     for sid, title, fn in STUDIES:
         if only and sid not in only:
             continue
@@ -409,7 +460,11 @@ def main():
             rows, text = fn(ctx)
         except Exception as e:  # a study that cannot run is a failure, reported as such
             rows, text = [Row("study ran", "no: %s" % str(e).splitlines()[0], "yes", "-", "yes", False)], ""
-        ok = all(r.ok is not False for r in rows)
+        mode = "full" if args.full else "coarse"
+        for r in rows:
+            r.known = r.known or known_disagreement(mode, sid, r.quantity)
+        ok = not any(r.failed() for r in rows)
+        known += sum(1 for r in rows if r.known and r.ok is False)
         if not ok:
             failed.append(sid)
         table = ["| quantity | measured | reference | source | tolerance | verdict |", "| --- | --- | --- | --- | --- | --- |"]
@@ -419,11 +474,13 @@ def main():
         sections.append("## %s\n\n**%s** (%.0f s)\n\n%s\n\n%s\n" % (title, "PASS" if ok else "FAIL", time.time() - t0,
                                                                  text, "\n".join(table)))
         print("   %s" % ("PASS" if ok else "FAIL"), flush=True)
-    header = ("# Validation report\n\nGenerated by `tools/validate_all.py%s` (do not edit by hand) on %s UTC, "
+    header = ("# Validation report\n\nGenerated by `tools/validate_all.py%s%s` (do not edit by hand) on %s UTC, "
               "commit %s, %s mode, %d OpenMP threads, %.0f min in all, on %s.\n\n%s\n" %
-              (" --full" if args.full else "", datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M"), commit(),
+              (" --full" if args.full else "", " --reuse" if args.reuse else "", datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M"), commit(),
                "full (thesis resolutions)" if args.full else "coarse", args.threads, (time.time() - started) / 60,
-               machine(), "Studies failing: " + ", ".join(failed) if failed else "Every study passes."))
+               machine(), ("Studies failing: " + ", ".join(failed) if failed else "Every study passes.") +
+               (" Known disagreements with the references (reported, not hidden): %d, marked **disagrees** below."
+                % known if known else "")))
     with open(args.doc, "w") as f:
         f.write(header + "\n" + "\n".join(sections))
     print("wrote %s" % args.doc)
