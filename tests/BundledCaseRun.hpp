@@ -49,18 +49,30 @@ struct CaseRun {
   ProbeTable probes;
 };
 
+/// Whether run_bundled requires the run to reach its end time. A run stopped by the divergence
+/// check (or a signal) still writes probes and a summary, of the state where it stopped: a test
+/// reading them must know it ran to the end. Only tests that deliberately run an unstable case,
+/// and check only what holds however far it got, pass MayStopEarly.
+enum class Completion { Required, MayStopEarly };
+
 /// Runs cases/<name>.toml (with `--set`-style overrides) into a temporary directory named after
 /// `tag` (default: the case name) and the process id, through the same path as `spsph run`. (ctest
 /// runs tests in parallel, and two tests may run the same case: each process gets its own
-/// directory.)
+/// directory.) Expects the run to have completed unless `completion` is MayStopEarly.
 inline CaseRun run_bundled(const std::string& name, const std::vector<std::string>& overrides = {},
-                           const std::string& tag = "") {
+                           const std::string& tag = "", Completion completion = Completion::Required) {
   const auto config = spsph::io::parse_case_file(fs::path(SPSPH_SOURCE_DIR) / "cases" / (name + ".toml"), overrides);
   spsph::RunOptions options;
   options.output_directory = fs::temp_directory_path() / ("spsph_case_" + (tag.empty() ? name : tag) + "_" +
                                                           std::to_string(static_cast<long>(::getpid())));
   fs::remove_all(options.output_directory);
   CaseRun run{spsph::run_case(config, options), {}};
+  if (completion == Completion::Required) {
+    EXPECT_TRUE(run.result.status == spsph::RunStatus::Completed)
+        << name << ": the run " << spsph::to_string(run.result.status)
+        << (run.result.problem.empty() ? " at t = " + std::to_string(run.result.summary.final_time) + " s"
+                                       : ": " + run.result.problem);
+  }
   run.probes = read_probes(options.output_directory / "probes.csv");
   EXPECT_TRUE(fs::exists(options.output_directory / "output.h5"));
   EXPECT_TRUE(fs::exists(options.output_directory / "output.xmf"));

@@ -80,11 +80,13 @@ TEST(BarDispersion, AtHEqualDxBothHaveTheSamePhaseErrorAtModerateWavenumbers) {
 }
 
 TEST(BarDispersion, OnlyTheStressPointsPropagateTheOddEvenMode) {
-  // theta = 3 (close to pi): Standard 0.141, stress-points 0.758; at theta = pi Standard's is 0.
+  // theta = 3 (close to pi): Standard 0.141, stress-points 0.758; at theta = pi Standard's is 0,
+  // the stress-points' 0.750. Two-sided, so that a NaN or a wrong root cannot pass.
   EXPECT_LT(standard_omega(M_PI), 1e-12);
   EXPECT_LT(standard_omega(3.0), 0.2);
-  EXPECT_GT(stress_particle_omega(3.0), 0.7);
-  EXPECT_GT(stress_particle_omega(M_PI), 0.7);
+  EXPECT_GT(standard_omega(3.0), 0.1);
+  EXPECT_NEAR(stress_particle_omega(3.0), 0.758, 0.01);
+  EXPECT_NEAR(stress_particle_omega(M_PI), 0.750, 0.01);
 }
 
 }  // namespace

@@ -376,7 +376,10 @@ TYPED_TEST(InterpolationMethodsTest, AverageMissesLinearFieldsAtOffCentreSp2Poin
       ++interior_count;
       Real xi[3] = {};
       for (int d = 0; d < T::D; ++d) xi[d] = x(i, d);
-      for (int c = 0; c < 2; ++c) interior_error = std::max(interior_error, std::abs(out(i, c) - T::linear(xi, c)));
+      for (int c = 0; c < 2; ++c) {
+        EXPECT_TRUE(std::isfinite(out(i, c))) << sp.name << " point " << i;  // std::max would drop a NaN
+        interior_error = std::max(interior_error, std::abs(out(i, c) - T::linear(xi, c)));
+      }
     }
     ASSERT_GT(interior_count, 0) << sp.name;
     if (sp.name == "SP1") {
@@ -384,8 +387,11 @@ TYPED_TEST(InterpolationMethodsTest, AverageMissesLinearFieldsAtOffCentreSp2Poin
       EXPECT_LE(interior_error, 1e-12);
     } else {
       // Off-centre points do not: the mean sits at the neighbours' centroid, not at the target.
+      // Measured 0.0467 (1D), 0.0167 (2D), 0.0025 (3D).
       EXPECT_GT(interior_error, 1e-3);
-      std::cout << "[ info     ] Average linear-field error at interior SP2 points: " << interior_error << "\n";
+      EXPECT_LT(interior_error, T::D == 1 ? 0.1 : T::D == 2 ? 0.04 : 0.006);
+      std::cout << "[ info     ] Average linear-field error at interior SP2 points (D = " << T::D
+                << "): " << interior_error << "\n";
     }
   }
 }
@@ -461,7 +467,10 @@ TYPED_TEST(InterpolationMethodsTest, DispatcherCallsTheChosenMethod) {
     const auto dispatched = T::run(method, sp, nodes, kernel, f);
     const auto direct = T::run(method, sp, nodes, kernel, f, 1, true);
     for (std::size_t i = 0; i < sp.size(); ++i)
-      for (int c = 0; c < 2; ++c) ASSERT_EQ(dispatched(i, c), direct(i, c)) << spsph::to_string(method);
+      for (int c = 0; c < 2; ++c) {
+        ASSERT_TRUE(std::isfinite(dispatched(i, c))) << spsph::to_string(method) << " point " << i;  // see diff below
+        ASSERT_EQ(dispatched(i, c), direct(i, c)) << spsph::to_string(method);
+      }
     results.push_back(dispatched);
   }
   for (int a = 0; a < 3; ++a)

@@ -301,6 +301,11 @@ TYPED_TEST(ParticleShifting2D, TaylorCorrectionIsExactForLinearFields) {
       const Real xk[2] = {x(k, 0), x(k, 1)};
       for (int d = 0; d < 2; ++d) EXPECT_DOUBLE_EQ(x(k, d), x_old(k, d) + dr(k, d));
       if (!corrected && depth(k, nx, ny) < 3) continue;
+      // std::max drops a NaN: check the samples themselves.
+      bool finite = std::isfinite(p(k));
+      for (int a = 0; a < 2; ++a) finite = finite && std::isfinite(u(k, a));
+      for (int c = 0; c < NS; ++c) finite = finite && std::isfinite(s(k, c));
+      EXPECT_TRUE(finite) << "node " << k;
       for (int a = 0; a < 2; ++a) worst_u = std::max(worst_u, std::abs(u(k, a) - u_exact(xk, a)));
       for (int c = 0; c < NS; ++c) worst_s = std::max(worst_s, std::abs(s(k, c) - s_exact(xk, c)) / 1000);
       worst_p = std::max(worst_p, std::abs(p(k) - p_exact(xk)) / p0);
@@ -310,8 +315,11 @@ TYPED_TEST(ParticleShifting2D, TaylorCorrectionIsExactForLinearFields) {
       EXPECT_LE(worst_s, 1e-10);
       EXPECT_LE(worst_p, 1e-10);
     } else {
+      // Measured 2.94e-4 (u) and 2.86e-4 (sigma, relative to its 1000 Pa scale).
       EXPECT_GT(worst_u, 1e-6);
       EXPECT_GT(worst_s, 1e-6);
+      EXPECT_LT(worst_u, 8e-4);
+      EXPECT_LT(worst_s, 8e-4);
     }
   }
 }
@@ -336,6 +344,7 @@ TYPED_TEST(ParticleShifting2D, CapLimitsTheShift) {
     int at_cap = 0;
     for (std::size_t k = 0; k < nodes.size(); ++k) {
       const Real len = std::hypot(dr(k, 0), dr(k, 1));
+      EXPECT_TRUE(std::isfinite(len)) << "node " << k;  // std::max would drop a NaN
       seen = std::max(seen, len);
       if (f > 0) {
         EXPECT_LE(len, f * h * (1 + 1e-12)) << "node " << k;
@@ -347,7 +356,10 @@ TYPED_TEST(ParticleShifting2D, CapLimitsTheShift) {
       EXPECT_NEAR(largest, f * h, 1e-12 * h);
       EXPECT_GT(at_cap, 10);
     } else {
+      // Uncapped at dt = 1 s: measured 6.66 m = 55 h. Finite and of that order.
+      EXPECT_TRUE(std::isfinite(largest));
       EXPECT_GT(largest, 0.5 * h);
+      EXPECT_LT(largest, 150 * h);
     }
   }
 }

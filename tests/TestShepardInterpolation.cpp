@@ -98,6 +98,7 @@ class ShepardInterpolationTest : public ::testing::Test {
         if (inside || !linear_field) {
           EXPECT_LE(err, interior_tol) << "target " << i << " component " << c;
         } else {
+          EXPECT_TRUE(std::isfinite(err)) << "target " << i << " component " << c;  // std::max drops a NaN
           *boundary_error = std::max(*boundary_error, err);
         }
       }
@@ -115,12 +116,17 @@ TYPED_TEST(ShepardInterpolationTest, ReproducesConstantsEverywhere) {
 }
 
 TYPED_TEST(ShepardInterpolationTest, ReproducesLinearFieldsInTheInterior) {
+  // Near the boundary the truncated support biases the estimate: not reproduced, but by a bias of
+  // the order of the field's change over the support. Measured largest boundary error: cubic spline
+  // (h = 1.2 dx) 0.128 / 0.175 / 0.186 in 1D / 2D / 3D, Wendland C2 (h = dx) 0.108 / 0.105 / 0.109.
   Real boundary_error = 0;
   this->check(spsph::CubicSplineKernel<TestFixture::D>(1.2 * TestFixture::dx), true, 1e-12, &boundary_error);
-  // Near the boundary the truncated support biases the estimate: not reproduced.
   EXPECT_GT(boundary_error, 1e-4);
+  EXPECT_LT(boundary_error, 0.4);
+  boundary_error = 0;  // check() resets it too; kept explicit so the second check stands on its own
   this->check(spsph::WendlandC2Kernel<TestFixture::D>(TestFixture::dx), true, 1e-12, &boundary_error);
   EXPECT_GT(boundary_error, 1e-4);
+  EXPECT_LT(boundary_error, 0.25);
 }
 
 TEST(ShepardInterpolation, TargetWithoutNeighboursGetsZero) {

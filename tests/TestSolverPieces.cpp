@@ -95,9 +95,12 @@ TEST(CspmCorrection, MakesLinearVelocityGradientsExactEverywhere) {
     for (int a = 0; a < 2; ++a)
       for (int b = 0; b < 2; ++b) {
         EXPECT_NEAR(c(i, a, b), A[a][b], 1e-12) << "node " << i;  // corners and edges included
+        EXPECT_TRUE(std::isfinite(r(i, a, b))) << "node " << i;   // std::max would drop a NaN
         raw_error = std::max(raw_error, std::abs(r(i, a, b) - A[a][b]));
       }
-  EXPECT_GT(raw_error, 0.05);  // uncorrected: truncated support at the boundary
+  // Uncorrected: the truncated support at the boundary; measured 0.379 (|A| entries <= 0.5).
+  EXPECT_GT(raw_error, 0.05);
+  EXPECT_LT(raw_error, 1.0);
 }
 
 TEST(ArtificialViscosity, MatchesEquations471To473) {

@@ -111,22 +111,27 @@ double max_plateau_velocity_error(const BarRun& run) {
   const spsph::test::BarAnalytic exact{length, -5.0, rho, c};
   const double switches[] = {6.596e-6, 46.166e-6, 59.356e-6, 98.927e-6};
   double error = 0;
+  int non_finite = 0;  // std::max drops a NaN: count them instead
   for (std::size_t k = 0; k < run.time.size(); ++k) {
+    non_finite += std::isfinite(run.velocity_at_x0[k]) ? 0 : 1;
     bool near_switch = false;
     for (double s : switches) near_switch = near_switch || std::abs(run.time[k] - s) < 4e-6;
     if (!near_switch) error = std::max(error, std::abs(run.velocity_at_x0[k] - exact.velocity(0.0, run.time[k])));
   }
+  EXPECT_EQ(non_finite, 0) << "of " << run.time.size() << " velocity samples";
   return error;
 }
 
 TEST(StandardSphBar, WithoutArtificialViscosityShowsTheTensileInstability) {
   // With AV the free-end velocity stays within 1 m/s of the -5 / 0 m/s square wave on its plateaus
   // (measured 0.62 m/s); without AV Standard SPH departs by several m/s (measured 2.2 m/s): the
-  // instability, not just smearing.
+  // instability, not just smearing. It stays below the wave's 5 m/s amplitude: an unbounded or
+  // garbage velocity is not the instability the test is after.
   const double with_av = max_plateau_velocity_error(run_bar(0.5, 1.0, 100e-6));
   const double without_av = max_plateau_velocity_error(run_bar(0.0, 0.0, 100e-6));
   EXPECT_LT(with_av, 1.0);
   EXPECT_GT(without_av, 1.5);
+  EXPECT_LT(without_av, 5.0);
 }
 
 }  // namespace

@@ -177,6 +177,7 @@ XsphStep xsph_step(bool outside, bool point_xsph) {
       for (int d = 0; d < 2; ++d) move[d] += w * (x1(j, d) - x0(j, d));
     }
     for (int d = 0; d < 2; ++d) {
+      EXPECT_TRUE(std::isfinite(p1(s, d))) << "stress-point " << s;  // std::max would drop a NaN
       r.oracle_error = std::max(r.oracle_error, std::abs(p1(s, d) - p0(s, d) - move[d] / sum_w));
       r.largest_move = std::max(r.largest_move, std::abs(p1(s, d) - p0(s, d)));
     }
@@ -187,12 +188,17 @@ XsphStep xsph_step(bool outside, bool point_xsph) {
 TEST(StressParticleMotion, XsphStressPointsMoveWithTheInterpolatedNodeMoves) {
   for (const bool outside : {false, true}) {
     const auto with = xsph_step(outside, true);
-    EXPECT_GT(with.largest_move, 1e-4);  // about 0.2 m/s x 2 ms
+    // About 0.2 m/s x 2 ms (|u| <= 0.25 m/s, so at most ~5e-4 m; measured 4.66e-4 m SP2, 4.79e-4 m IIB).
+    EXPECT_GT(with.largest_move, 1e-4);
+    EXPECT_LT(with.largest_move, 1e-3);
     EXPECT_LT(with.oracle_error, 1e-12 * with.largest_move) << (outside ? "IIB" : "SP2");
     // Without it the stress-points keep Eq. (4.113) with their own velocity, which misses the
     // nodes' XSPH correction: the oracle must be able to tell the two apart.
     const auto without = xsph_step(outside, false);
+    // Measured 1.4e-5 m (SP2) and 1.6e-5 m (IIB), 3.0 % and 3.3 % of the largest move: the size of
+    // the missed XSPH correction; one of the order of the move itself would be a wrong move.
     EXPECT_GT(without.oracle_error, 1e-3 * without.largest_move) << (outside ? "IIB" : "SP2");
+    EXPECT_LT(without.oracle_error, 0.1 * without.largest_move) << (outside ? "IIB" : "SP2");
     std::printf("%s: largest stress-point move %.3e m; from the oracle %.1e m with XSPH, %.1e m without\n",
                 outside ? "IIB" : "SP2", with.largest_move, with.oracle_error, without.oracle_error);
   }

@@ -80,7 +80,10 @@ PatchResult patch(const spsph::StressPointSet<2, MS>& points, spsph::Interpolati
     if (xp(j, 0) < margin || xp(j, 0) > hi || xp(j, 1) < margin || xp(j, 1) > hi) continue;
     ++r.interior;
     for (int a = 0; a < 2; ++a)
-      for (int b = 0; b < 2; ++b) r.worst_error = std::max(r.worst_error, std::abs(gh(j, a, b) - grad[a][b]) / 1.1);
+      for (int b = 0; b < 2; ++b) {
+        EXPECT_TRUE(std::isfinite(gh(j, a, b))) << "stress-point " << j;  // std::max would drop a NaN
+        r.worst_error = std::max(r.worst_error, std::abs(gh(j, a, b) - grad[a][b]) / 1.1);
+      }
   }
   return r;
 }
@@ -132,6 +135,7 @@ TEST(StressParticlePatch, WithoutCspmTheLatticeSumsLeaveAnErrorOffTheSymmetryPoi
   const auto layouts = all_layouts();
   const auto r = patch(layouts[1].points, spsph::InterpolationMethod::Mls, false, 1.0);
   EXPECT_GT(r.worst_error, 1e-6);
+  EXPECT_LT(r.worst_error, 3e-2);  // measured 1.11e-2 of |G|
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 
 namespace {
 
+using spsph::test::Completion;
 using spsph::test::metric;
 using spsph::test::run_bundled;
 
@@ -48,10 +49,12 @@ TEST(StressParticleSlopes, ElasticSp1Sp2Sp3SettleToTheLithostaticStress) {
 
 // h = dx: Standard SPH's nodal scheme is unstable here (the stress grows without bound from about
 // t = 0.3 s; measured roughness 2.3 kPa at 0.2 s, 464 kPa at 0.4 s, 66 MPa at 0.6 s, NaN by 1 s),
-// while the stress-points keep sigma_yy smooth to t = 2 s (measured SP2 1.77 kPa).
+// while the stress-points keep sigma_yy smooth to t = 2 s (measured SP2 1.77 kPa). The Standard
+// SPH run is stopped by the divergence check (measured: at t = 0.493 s, a node faster than c;
+// roughness 7.9 MPa then): it may stop early, only its roughness, large or NaN, is read.
 TEST(StressParticleSlopes, AtHEqualDxStandardSphBlowsUpWhereStressPointsStaySmooth) {
-  const auto standard =
-      run_bundled("slope_elastic_std", {"method.h_over_dx=1.0", "time.end_time=0.6"}, "slope_elastic_std_h1");
+  const auto standard = run_bundled("slope_elastic_std", {"method.h_over_dx=1.0", "time.end_time=0.6"},
+                                    "slope_elastic_std_h1", Completion::MayStopEarly);
   const double std_roughness = metric(standard.result.summary, "syy_roughness");
   for (const std::string sp : {"SP2", "SP3"}) {
     const auto run = run_bundled("slope_elastic_sp", {configuration(sp), "method.h_over_dx=1.0"}, "slope_h1_" + sp);
@@ -92,9 +95,12 @@ TEST(StressParticleSlopes, ViscoplasticSp1FailsInTheThesisWindow) { expect_failu
 TEST(StressParticleSlopes, ViscoplasticSp2FailsInTheThesisWindow) { expect_failure_in_the_thesis_window("SP2"); }
 TEST(StressParticleSlopes, ViscoplasticSp3FailsInTheThesisWindow) { expect_failure_in_the_thesis_window("SP3"); }
 
+// Unstable at h = dx: the divergence check stops the run (measured: at t = 0.779 s, a node faster
+// than c), so it may stop early; the first plastic strain at (1, 10), recorded before that, is all
+// that is read.
 TEST(StressParticleSlopes, ViscoplasticStandardSphWithHEqualDxFailsEarly) {
-  const auto run =
-      run_bundled("slope_viscoplastic_std", {"method.h_over_dx=1.0", "time.end_time=1.0"}, "slope_viscoplastic_std_h1");
+  const auto run = run_bundled("slope_viscoplastic_std", {"method.h_over_dx=1.0", "time.end_time=1.0"},
+                               "slope_viscoplastic_std_h1", Completion::MayStopEarly);
   EXPECT_LT(metric(run.result.summary, "probe.eps_p_x1_y10.first_nonzero_time"), 1.0);  // measured 0.28 s
 }
 

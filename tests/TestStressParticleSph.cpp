@@ -86,9 +86,11 @@ TEST(StressParticleBar, StressPointsSeeTheZeroEnergyModeThatStandardSphMisses) {
     standard.step();
     stress_particle.step();
     std_max_stress = std::max(std_max_stress, std::abs(spsph::test::to_host(standard.stress())(mid, 0)));
-    sp_max_stress =
-        std::max(sp_max_stress, std::abs(spsph::test::to_host(stress_particle.stress_points().stress)(2 * mid, 0)));
+    const double s_sp = spsph::test::to_host(stress_particle.stress_points().stress)(2 * mid, 0);
     const double u_sp = spsph::test::to_host(stress_particle.nodes().velocity)(mid, 0);
+    // std::max / std::min drop a NaN: check the samples themselves.
+    EXPECT_TRUE(std::isfinite(s_sp) && std::isfinite(u_sp)) << "step " << s;
+    sp_max_stress = std::max(sp_max_stress, std::abs(s_sp));
     sp_u_min = std::min(sp_u_min, u_sp);
     sp_u_max = std::max(sp_u_max, u_sp);
     std_u_min = std::min(std_u_min, spsph::test::to_host(standard.nodes().velocity)(mid, 0));
@@ -98,11 +100,14 @@ TEST(StressParticleBar, StressPointsSeeTheZeroEnergyModeThatStandardSphMisses) {
   EXPECT_NEAR(std_u_min, -1.0, 1e-3);
   EXPECT_GT(spsph::test::to_host(standard.nodes().velocity)(mid, 0), -1.001);
   // Stress-Particle SPH: stresses of order rho c |u| (measured 1.0 rho c |u|), the velocity swings
-  // through zero to the opposite sign.
+  // through zero to the opposite sign (measured -0.996 to 0.999 m/s), but not beyond the initial
+  // 1 m/s (bound: 10 % margin): nothing feeds the mode energy.
   EXPECT_GT(sp_max_stress, 0.5 * rho_c_u);
   EXPECT_LT(sp_max_stress, 1.5 * rho_c_u);
   EXPECT_GT(sp_u_max, 0.5);
   EXPECT_LT(sp_u_min, -0.5);
+  EXPECT_LT(sp_u_max, 1.1);
+  EXPECT_GT(sp_u_min, -1.1);
 }
 
 TEST(StressParticleTransfer, OwnerAverageIsExact) {
