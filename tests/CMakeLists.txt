@@ -193,7 +193,7 @@ endif()
 # The water phase (thesis Chapter 8) on whole cases: still water stays hydrostatic, and the water
 # column's surge front and height against Martin & Moyce's (1952) experiment (tests/water/).
 # The validation report's assertions (tools/validate_all.py, coarse mode: docs/validation.md's
-# studies against their outside references; tens of minutes). Label `validation`, left out of
+# studies against their outside references; about 50 min on 2 cores). Label `validation`, left out of
 # ci/test.sh by default like `case` (--with-cases runs both). Writes the report into the build tree.
 add_test(NAME validation.coarse
          COMMAND ${spsph_python3} ${PROJECT_SOURCE_DIR}/tools/validate_all.py --check --build ${PROJECT_BINARY_DIR}

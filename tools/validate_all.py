@@ -2,7 +2,7 @@
 """Regenerates docs/validation.md: every validation study, its reference, what we measure, the
 tolerance and the verdict, with the plots under docs/validation/.
 
-    tools/validate_all.py                 coarse versions of the cases (tens of minutes on 2 cores)
+    tools/validate_all.py                 coarse versions of the cases (about 50 min on 2 cores)
     tools/validate_all.py --full          the thesis's resolutions (hours)
     tools/validate_all.py --only collapse_cohesive,material_point_paths
     tools/validate_all.py --check --doc build/openmp/validation.md   (ctest label `validation`)
@@ -338,12 +338,13 @@ def study_collapse_sensitivity(ctx):
     case = full if ctx.args.full else coarse
     dx = 0.04 if ctx.args.full else 0.08
     dt = 1.5e-5 if ctx.args.full else 1e-4
-    variants = [("as bundled (dt = %g s, full gravity from t = 0, constant density)" % dt, ()),
-                ("dt = %g s" % (dt / 2), ("time.dt=%g" % (dt / 2),)),
-                ("gravity ramped over 0.5 s", ("gravity.ramp_time=0.5",)),
-                ("continuity density", ('method.density="continuity"',))]
+    variants = [("as bundled (dt = %g s, full gravity from t = 0, constant density)" % dt, (), "-"),
+                ("dt = %g s" % (dt / 2), ("time.dt=%g" % (dt / 2),), "time-step convergence"),
+                ("gravity ramped over 0.5 s", ("gravity.ramp_time=0.5",),
+                 "thesis 5.5.1: Bui's later stop (2 s), perhaps damping such as a gravity ramp"),
+                ("continuity density", ('method.density="continuity"',), "thesis 5.5.1: density 'has little effect'")]
     rows, base = [], None
-    for name, sets in variants:
+    for name, sets, source in variants:
         out = ctx.run_case(case, "collapse_std_as" + ("" if not sets else "_" + re.sub(r"\W+", "_", sets[0])),
                            base_sets + sets)
         m = summary(out)["metrics"]
@@ -356,7 +357,7 @@ def study_collapse_sensitivity(ctx):
         delta = "" if values is base else " (%+.3f m, %+.3f m)" % (height - base[0], m["runout"] - base[1])
         rows.append(Row(name + ": front height, run-out [m]; stop time [s]",
                         "%.3f, %.3f%s; %s" % (height, m["runout"], delta, "%.2f" % stop if stop else "not stopped"),
-                        "-", "thesis 5.5.1: density 'has little effect'", None))
+                        "-", source, None))
     text = ("Standard SPH + artificial stress (the thesis's comparison for Bui et al.), %s, one change at a time "
             "against the bundled set-up; the differences to it in brackets. The thesis finds its material "
             "deforming faster than Bui's and names RK4 against leapfrog, or extra damping such as a gravity ramp, "
