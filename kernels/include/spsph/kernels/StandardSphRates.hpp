@@ -43,8 +43,8 @@ void standard_sph_rates_loop(const ExecSpace& exec, const NeighbourList<MemorySp
   const auto grad_w = pairs.grad_w;
   const auto velocity_gradient = rates.velocity_gradient;
   const auto acceleration = rates.acceleration;
-  constexpr bool difference_form = Cspm;  // CSPM's stress divergence
-  constexpr bool corrected = Cspm;        // grad~W (both gradients)
+  // Inside the loop, Cspm itself (not a constexpr local: nvcc would take that for a capture in
+  // an `if constexpr`) selects grad~W for both gradients and CSPM's stress divergence.
   Kokkos::parallel_for(
       "spsph::standard_sph_rates", Kokkos::RangePolicy<ExecSpace>(exec, 0, list.num_targets()),
       KOKKOS_LAMBDA(const int i) {
@@ -61,7 +61,7 @@ void standard_sph_rates_loop(const ExecSpace& exec, const NeighbourList<MemorySp
         Vec<Dim> ui;
         for (int d = 0; d < Dim; ++d) ui[d] = rows(i, S::velocity + d);
         for (int a = 0; a < Dim; ++a)
-          for (int b = 0; b < Dim; ++b) ci[a][b] = corrected ? cspm_correction(i, a, b) : Real(a == b);
+          for (int b = 0; b < Dim; ++b) ci[a][b] = Cspm ? cspm_correction(i, a, b) : Real(a == b);
         Real acc[Dim] = {};
         Real grad[Dim][Dim] = {};
         for (int k = list.begin(i); k < list.end(i); ++k) {
@@ -81,8 +81,8 @@ void standard_sph_rates_loop(const ExecSpace& exec, const NeighbourList<MemorySp
             uij[d] = ui[d] - rows(j, S::velocity + d);
           }
           for (int b = 0; b < Dim; ++b) {  // Eq. (4.79): grad~W = grad W . L_i
-            dwc[b] = corrected ? Real(0) : dw[b];
-            if (corrected)
+            dwc[b] = Cspm ? Real(0) : dw[b];
+            if (Cspm)
               for (int c = 0; c < Dim; ++c) dwc[b] += dw[c] * ci[c][b];
           }
           const Real m_j = rows(j, S::mass), v_j = rows(j, S::volume);
@@ -90,7 +90,7 @@ void standard_sph_rates_loop(const ExecSpace& exec, const NeighbourList<MemorySp
           for (int d = 0; d < Dim; ++d) uji[d] = -uij[d];
           accumulate_velocity_gradient_pair<Dim>(v_j, uji, dwc, grad);  // Eq. (4.18)
           load_packed_stress<Dim>(rows, j, S::stress, tj);
-          if constexpr (difference_form) {
+          if constexpr (Cspm) {  // CSPM's difference form of the stress divergence
             const Real factor = v_j * inv_rho_i;
             for (int a = 0; a < Dim; ++a)
               for (int b = 0; b < Dim; ++b) acc[a] += factor * (tj[a][b] - ti[a][b]) * dwc[b];
