@@ -76,6 +76,16 @@ def known_disagreement(mode, study, quantity):
     return None
 
 
+def pyplot():
+    """matplotlib.pyplot on the file-only Agg backend (no display needed)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
 class Context:
     def __init__(self, args):
         self.args = args
@@ -120,8 +130,7 @@ class Context:
 
     def save_figure(self, fig, ax, xlabel, ylabel, title, name, legend_size=8):
         """Labels, legend and layout of a study's plot; writes docs/validation/NAME."""
-        import matplotlib.pyplot as plt
-
+        plt = pyplot()
         ax.set_xlabel(xlabel)
         ax.set_ylabel(ylabel)
         ax.set_title(title)
@@ -233,11 +242,7 @@ def bar_free_end_velocity(x, t, length=0.1333, v0=-5.0, c=math.sqrt(200e9 / 7833
 
 
 def study_bar(ctx):
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    plt = pyplot()
     rows, curves, rms_of = [], {}, {}
     for method, case in (("Standard SPH", "bar1d_dyka1995_std"), ("Stress-Particle (IIB)", "bar1d_dyka1995_sp")):
         for moving in (False, True):
@@ -289,11 +294,7 @@ COLLAPSE_VARIANTS = {
 
 
 def study_collapse_cohesive(ctx):
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    plt = pyplot()
     rows = []
     dx = 0.04 if ctx.args.full else 0.08
     fig, ax = plt.subplots(figsize=(8, 3.2))

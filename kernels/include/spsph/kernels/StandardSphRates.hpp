@@ -25,7 +25,7 @@ namespace detail {
 
 /// The loop of compute_standard_sph_rates for one form: Cspm (the corrected gradient and the
 /// difference form of the stress divergence, Section 4.6) is a compile-time choice, so the pair
-/// loop carries no per-pair test of it (about 10 % of a cohesive-collapse step, measured).
+/// loop carries no per-pair test of it (with the AV test dropped too: bench/README's A/B).
 template <bool Cspm, class ExecSpace, int Dim, class MemorySpace, class StressView, class Boundary,
           class ArtificialStress>
 void standard_sph_rates_loop(const ExecSpace& exec, const NeighbourList<MemorySpace>& list,
@@ -99,8 +99,8 @@ void standard_sph_rates_loop(const ExecSpace& exec, const NeighbourList<MemorySp
               for (int b = 0; b < Dim; ++b) acc[a] += m_j * (ti[a][b] + tj[a][b]) * dw[b];
           }
           {  // Eqs. (4.70)-(4.73), with the sign erratum of MomentumRate.hpp. Without a test on
-             // alpha, beta > 0: Pi = 0 exactly for alpha = beta = 0, and the untested loop measured
-             // 12 % faster on a cohesive collapse (gcc 12 kept the branchy loop's accumulators on the stack)
+             // alpha, beta > 0: Pi = 0 exactly for alpha = beta = 0; together with the per-form
+             // loop, dropping the test measured 6-18 % faster on a cohesive collapse (bench/README)
             Real u_dot_x = 0;
             for (int d = 0; d < Dim; ++d) u_dot_x += uij[d] * xij[d];
             const Real pi = artificial_viscosity(u_dot_x, r2, params.smoothing_length, params.sound_speed, rho_i,
