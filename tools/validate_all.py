@@ -297,6 +297,12 @@ COLLAPSE_VARIANTS = {
                "Standard SPH + artificial stress (eps = 0.5)"),
     "iib": ("collapse_cohesive_coarse_sp", "collapse_cohesive_sp", (), "outside IIB, velocity vector"),
 }
+# The inside approach needs node-centred blocks: the non-cohesive inside case's nodes made cohesive
+# (as bench/whole_run.sh's sp1-sp3), i.e. the same block, material, walls and repulsive force.
+for _n in (1, 2, 3):
+    COLLAPSE_VARIANTS["sp%d" % _n] = (
+        "collapse_noncohesive_coarse_inside", "collapse_noncohesive_inside",
+        ("material.cohesion=5000.0", "stress_points.configuration=SP%d" % _n), "inside SP%d" % _n)
 
 
 def study_collapse_cohesive(ctx):
@@ -304,11 +310,14 @@ def study_collapse_cohesive(ctx):
     rows = []
     dx = 0.04 if ctx.args.full else 0.08
     fig, ax = plt.subplots(figsize=(8, 3.2))
+    heights, wall_heights = {}, {}
     for name, (coarse, full, sets, label) in COLLAPSE_VARIANTS.items():
         out = ctx.run_case(full if ctx.args.full else coarse, "collapse_" + name, sets)
         m = summary(out)["metrics"]
         t_end, points = final_free_surface(out)
         height, front = front_height(points, dx)
+        heights[name] = height
+        wall_heights[name] = max(h for x, h in points if x <= 2 * dx)  # next to the left wall
         ax.plot([p[0] for p in points], [p[1] for p in points], label=label)
         stop = m.get("stop_time")
         cracked = (m.get("fracture_gaps_max") or 0) > 0 or (m.get("clumped_nodes_max") or 0) > 0
@@ -318,9 +327,14 @@ def study_collapse_cohesive(ctx):
         if name == "std":
             rows.append(Row(label + ": fractures or clumping", found if cracked else "no",
                             "yes, fractures visible from 0.6 s", "thesis 5.5.1, Fig. 5.18", "yes", cracked))
+        elif name == "sp1":  # the thesis: "very small free-surface fractures" at 2.5 s (Fig. 5.22a)
+            rows.append(Row(label + ": fractures or clumping", found if cracked else "no",
+                            "no clumping; very small free-surface fractures by 2.5 s", "thesis 5.5.1, Fig. 5.22a",
+                            None))
         else:
             rows.append(Row(label + ": fractures or clumping", found if cracked else "no", "no",
                             "thesis 5.5.1 (Figs. 5.19-5.23), 6.3", "no", not cracked))
+        if name != "std":
             rows.append(Row(label + ": stop time [s]", "%.2f" % stop if stop else "not stopped by %.1f s" % t_end,
                             "1.4 (Bui et al. 2008: 2)", "thesis 5.5.1", "+-0.2 s", bool(stop) and abs(stop - 1.4) <= 0.2))
             rows.append(Row(label + ": front height [m] (crest of the front-most 10 dx)", "%.2f" % height, "about 1.3",
@@ -328,10 +342,22 @@ def study_collapse_cohesive(ctx):
                             abs(height - 1.3) <= dx))
         rows.append(Row(label + ": run-out [m], front x [m]", "%.2f, %.2f" % (m["runout"], front), "-",
                         "no number in the thesis", None))
+    # The thesis's orderings between methods (5.5.1), the values themselves being withheld.
+    rows.append(Row("front height: inside SP3 against Standard SPH + AS [m]",
+                    "%.3f against %.3f" % (heights["sp3"], heights["std_as"]), "SP3 higher (stiffer)",
+                    "thesis 5.5.1: Standard SPH + AS 'around ... less than for the SP3 results'", "SP3 > Std + AS",
+                    heights["sp3"] > heights["std_as"]))
+    rows.append(Row("height next to the left wall (x <= 2 dx): inside SP1 against SP2 [m]",
+                    "%.3f against %.3f" % (wall_heights["sp1"], wall_heights["sp2"]), "SP1 lower",
+                    "thesis 5.5.1: 'SP1 is lower next to the left wall (compression)'", "SP1 < SP2",
+                    wall_heights["sp1"] < wall_heights["sp2"]))
     ctx.save_figure(fig, ax, "x [m]", "free surface [m]", "Cohesive collapse, final free surface (dx = %.2f m)" % dx,
                     "collapse_cohesive_free_surface.png")
     text = ("Thesis Section 5.5.1 (after Bui et al. 2008): a 4 m x 2 m Drucker-Prager block (c = 5 kPa, "
             "phi = 25 deg, psi = 0) collapsing against a no-slip wall, %s. Stress-free start with full gravity. "
+            "The inside-approach runs (SP1-SP3) use the node-centred block of `collapse_noncohesive*_inside` made "
+            "cohesive (the inside approach fills the quads between nodes), with its repulsive wall force and the "
+            "isolated-node treatment; the outside IIB run the cell-centred block of `collapse_cohesive*_sp`. "
             "Front height is defined here (the thesis does not): the highest point of the final free surface "
             "over the front-most 10 dx of the deposit.\n\n![final free surfaces](validation/"
             "collapse_cohesive_free_surface.png)" % ("dx = 0.04 m (the thesis's)" if ctx.args.full else
@@ -340,40 +366,51 @@ def study_collapse_cohesive(ctx):
 
 
 def study_collapse_sensitivity(ctx):
-    """What moves the cohesive collapse's front: the time step, a gravity ramp, continuity density."""
-    coarse, full, base_sets, label = COLLAPSE_VARIANTS["std_as"]
-    case = full if ctx.args.full else coarse
+    """What moves the cohesive collapse's front: the time step, a gravity ramp, continuity density,
+    a K0 start (Standard SPH + AS); the time step also for inside SP2 and outside IIB."""
     dx = 0.04 if ctx.args.full else 0.08
     dt = 1.5e-5 if ctx.args.full else 1e-4
-    variants = [("as bundled (dt = %g s, full gravity from t = 0, constant density)" % dt, (), "-"),
-                ("dt = %g s" % (dt / 2), ("time.dt=%g" % (dt / 2),), "time-step convergence"),
-                ("gravity ramped over 0.5 s", ("gravity.ramp_time=0.5",),
-                 "thesis 5.5.1: Bui's later stop (2 s), perhaps damping such as a gravity ramp"),
-                ("continuity density", ('method.density="continuity"',), "thesis 5.5.1: density 'has little effect'"),
-                ("K0 geostatic initial stress (Jaky: K0 = 1 - sin phi = 0.577)", ("initial_stress.state=geostatic",),
-                 "the usual geotechnical start (at rest before the wall is removed)")]
-    rows, base = [], None
-    for name, sets, source in variants:
-        out = ctx.run_case(case, "collapse_std_as" + ("" if not sets else "_" + re.sub(r"\W+", "_", sets[0])),
-                           base_sets + sets)
-        m = summary(out)["metrics"]
-        _, points = final_free_surface(out)
-        height, front = front_height(points, dx)
-        stop = m.get("stop_time")
-        values = (height, m["runout"], stop)
-        if base is None:
-            base = values
-        delta = "" if values is base else " (%+.3f m, %+.3f m)" % (height - base[0], m["runout"] - base[1])
-        rows.append(Row(name + ": front height, run-out [m]; stop time [s]",
-                        "%.3f, %.3f%s; %s" % (height, m["runout"], delta, "%.2f" % stop if stop else "not stopped"),
-                        "-", source, None))
+    other_dt = 5e-5  # the issue's second step; coarse: half the bundled 1e-4, full: above the thesis's 1.5e-5
+    time_step = ("dt = %g s" % other_dt, ("time.dt=%g" % other_dt,), "time-step convergence")
+    as_bundled = ("as bundled (dt = %g s, full gravity from t = 0, constant density)" % dt, (), "-")
+    methods = [
+        ("std_as", [as_bundled, time_step,
+                    ("gravity ramped over 0.5 s", ("gravity.ramp_time=0.5",),
+                     "thesis 5.5.1: Bui's later stop (2 s), perhaps damping such as a gravity ramp"),
+                    ("continuity density", ('method.density="continuity"',),
+                     "thesis 5.5.1: density 'has little effect'"),
+                    ("K0 geostatic initial stress (Jaky: K0 = 1 - sin phi = 0.577)", ("initial_stress.state=geostatic",),
+                     "the usual geotechnical start (at rest before the wall is removed)")]),
+        ("sp2", [as_bundled, time_step]),
+        ("iib", [as_bundled, time_step]),
+    ]
+    rows = []
+    for method, variants in methods:
+        coarse, full, base_sets, label = COLLAPSE_VARIANTS[method]
+        case = full if ctx.args.full else coarse
+        base = None
+        for name, sets, source in variants:
+            out = ctx.run_case(case, "collapse_" + method + ("" if not sets else "_" + re.sub(r"\W+", "_", sets[0])),
+                               base_sets + sets)
+            m = summary(out)["metrics"]
+            _, points = final_free_surface(out)
+            height, front = front_height(points, dx)
+            stop = m.get("stop_time")
+            values = (height, m["runout"], stop)
+            if base is None:
+                base = values
+            delta = "" if values is base else " (%+.3f m, %+.3f m)" % (height - base[0], m["runout"] - base[1])
+            rows.append(Row("%s, %s: front height, run-out [m]; stop time [s]" % (label, name),
+                            "%.3f, %.3f%s; %s" % (height, m["runout"], delta, "%.2f" % stop if stop else "not stopped"),
+                            "-", source, None))
     text = ("Standard SPH + artificial stress (the thesis's comparison for Bui et al.), %s, one change at a time "
             "against the bundled set-up; the differences to it in brackets. The thesis finds its material "
             "deforming faster than Bui's and names RK4 against leapfrog, or extra damping such as a gravity ramp, "
             "as possible causes; it says continuity density has little effect. The K0 start (`[initial_stress]`, "
             "docs/case-format.md) puts the block at rest under full gravity before the wall goes, instead of "
-            "stress-free. Not yet run: the Stress-Particle variants, and dx = 0.04 / 0.02 m (`--full` runs "
-            "dx = 0.04 m only)." % ("dx = 0.04 m" if ctx.args.full else "dx = 0.08 m (coarse)"))
+            "stress-free. The time step is also varied for inside SP2 and outside IIB. Not yet run: dx = 0.02 m "
+            "(`--full` runs dx = 0.04 m only; at 2 cores a dx = 0.02 m run would take about 8x a dx = 0.04 one)."
+            % ("dx = 0.04 m" if ctx.args.full else "dx = 0.08 m (coarse)"))
     return rows, text
 
 LOCALISATION_DX = 0.0125  # the thesis's spacing (41 x 81 nodes); there is no coarser version
@@ -627,6 +664,71 @@ def water_study(case_coarse, case_full, script, args_coarse, args_full, about):
     return study
 
 
+def debris_flow_geometry(full):
+    """check_debris_flow.py's arguments for the coarse or full cases (their header comments)."""
+    dx = 0.00125 if full else 0.01
+    args = ["--dx", str(dx), "--h", str(1.2 * dx), "--gravity", "5.0525", "-8.4089", "--gate-x", "0.24",
+            "--gate-time", "2.0", "--bed-end", "2.15", "--surface", "0", "0.0395", "--window", "1.317", "1.367",
+            "--tolerance", "0.02"]
+    if not full:
+        args += ["--soil-block", "24", "15", "0", "0", "0.24", "0.14422"]
+    return args
+
+
+def study_debris_flow(ctx):
+    """The lock-gate debris flow on the 31 degree flume (thesis 8.5.3): variant (a) without drag,
+    (b) with the quadratic drag, each with a Standard SPH and a Stress-Particle (outside IIB) soil."""
+    full = ctx.args.full
+    geometry = debris_flow_geometry(full)
+    script = os.path.join(ROOT, "tests", "water", "check_debris_flow.py")
+    rows, logs = [], []
+    number = r"([-+]?[0-9.]+(?:e[-+]?[0-9]+)?)"
+    for soil, suffix in (("Standard SPH soil", ""), ("outside IIB soil", "_sp")):
+        outs = {}
+        for variant in ("a", "b"):
+            case = "debris_flow_%s%s%s" % ("" if full else "coarse_", variant, suffix)
+            outs[variant] = ctx.run_case(case, "debris_%s%s" % (variant, suffix))
+            extra = ["--compare", outs["a"], "--closer-than-compared"] if variant == "b" else []
+            proc = subprocess.run([sys.executable, script, outs[variant], *geometry, *extra], capture_output=True,
+                                  text=True)
+            text = proc.stdout
+            logs.append("== %s, variant (%s)\n%s" % (soil, variant, text.strip()))
+            label = "%s, (%s) %s" % (soil, variant, "no drag" if variant == "a" else "quadratic drag")
+            what = ("settled hydrostatic p_w within 2 %, at rest behind the gate; walls hold; kinetic energy <= "
+                    "potential energy released (+2 %); soil reaches the camera window" +
+                    ("; the drag keeps the water front nearer the soil front than (a) does" if variant == "b" else ""))
+            rows.append(Row(label + ": `tests/water/check_debris_flow.py`", "exit %d" % proc.returncode, "exit 0",
+                            "analytic (hydrostatics, energy balance): " + what, "all", proc.returncode == 0))
+            hydro = re.search(r"max \|error\| %s %%" % number, text)
+            energy = re.search(r"kinetic energy at most %s %%" % number, text)
+            arrival = re.search(r"soil arrives at t = %s s, water at %s s \(%s and %s s after the release\)"
+                                % ((number,) * 4), text)
+            peak = re.search(r"peak soil u_x: %s m/s anywhere \(pit included\), %s m/s in the window" % (number, number),
+                             text)
+            rows.append(Row(label + ": settled p_w, largest error [% of rho_w g H]; KE / PE released, peak [%]",
+                            "%s; %s" % (hydro.group(1) if hydro else "-", energy.group(1) if energy else "-"),
+                            "0; <= 100 (asserted above within 2 % and 102 %)", "analytic", None))
+            if arrival:
+                after = float(arrival.group(3))
+                rows.append(Row(label + ": soil front at the camera window (1.102 m past the gate) [s after the "
+                                "release]; mean front speed [m/s]", "%.3f; %.2f" % (after, 1.102 / after),
+                                "front 1-1.2 m/s; Run 1 reached the camera 0.43 s after its trigger",
+                                "experiment (thesis Ch. 7; the gate's sync with the camera is uncertain)", None))
+            if peak:
+                rows.append(Row(label + ": peak soil u_x in the window [m/s]", peak.group(2),
+                                "thesis about 3 (dx = 1.25 mm); experiment about 1.2",
+                                "thesis 8.5.3 [L2975]", None))
+    text = ("The lock-gate debris flow of thesis Section 8.5.3 (Table 8.2) on the 31 degree flume, run the thesis's "
+            "way (gravity ramped over 1 s, the gate held to 2 s, then 1.5 s of flow), %s. The asserted checks are "
+            "physics with analytic references (`tests/water/check_debris_flow.py`); the thesis's and the "
+            "experiment's velocities are reported beside ours, not asserted: the thesis's own model reaches "
+            "about 3 m/s against the experiment's 1.2 m/s, and our reservoir is our reading of its figures "
+            "(docs/two-phase.md).\n\n```\n%s\n```" % (
+                "at the thesis's dx = 1.25 mm" if full else "coarse (dx = 10 mm; the thesis: 1.25 mm)",
+                "\n".join(logs)))
+    return rows, text
+
+
 STUDIES = [
     ("bar_1d", "1D elastic bar (thesis 5.2, Fig. 5.1)", study_bar),
     ("material_point_paths", "Material points along strain paths (RK4, return, Jaumann)", study_material_point_paths),
@@ -645,6 +747,7 @@ STUDIES = [
      water_study("submerged_soil", "submerged_soil", "check_submerged_soil.py", ["--dx", "0.2"], ["--dx", "0.2"],
                  "Pore pressure and effective stress of a soil layer under water against the analytic profiles "
                  "(Stress-Particle soil, the thesis's dx = 0.2 m).")),
+    ("debris_flow", "Debris flow on the 31 degree flume (thesis 8.5.3)", study_debris_flow),
 ]
 
 
