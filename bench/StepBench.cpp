@@ -21,7 +21,7 @@ namespace {
 using Exec = spsph::DefaultExecSpace;
 using MS = Exec::memory_space;
 
-void BM_StandardSphStep(benchmark::State& state) {
+void standard_sph_steps(benchmark::State& state, bool cache_pair_gradients) {
   constexpr int D = 2;
   spsph::bench::DeviceMemoryMeter meter;
   const int side = static_cast<int>(std::lround(std::sqrt(static_cast<double>(state.range(0)))));
@@ -45,6 +45,7 @@ void BM_StandardSphStep(benchmark::State& state) {
   settings.gravity[1] = -9.81;
   settings.av_alpha = 0.1;
   settings.update_positions = true;
+  settings.cache_pair_gradients = cache_pair_gradients;
   spsph::StandardSphSolver<D, spsph::DruckerPrager, spsph::CubicSplineKernel<D>, Exec> solver(
       nodes, soil, spsph::CubicSplineKernel<D>(settings.smoothing_length), settings, spsph::NodeConstraints<D, MS>());
   solver.step();  // warm-up: first-touch of all work arrays
@@ -56,6 +57,10 @@ void BM_StandardSphStep(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(nodes.size()), benchmark::Counter::kIsIterationInvariantRate);
   state.counters["pairs"] = static_cast<double>(solver.neighbours().num_pairs());
 }
+
+void BM_StandardSphStep(benchmark::State& state) { standard_sph_steps(state, true); }
+/// The same with x_ij and grad W evaluated in place in each stage (no pair kernel cache).
+void BM_StandardSphStepInPlace(benchmark::State& state) { standard_sph_steps(state, false); }
 
 /// The pieces of a step, to see where its time goes: one stage's fused pair loop (velocity gradient
 /// + acceleration) and one stage's Drucker-Prager stress rate, on the same block.
@@ -96,5 +101,6 @@ void BM_StandardSphStagePairLoop(benchmark::State& state) {
 
 BENCHMARK(BM_StandardSphStagePairLoop)->Apply(spsph::bench::node_counts)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_StandardSphStep)->Apply(spsph::bench::node_counts)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_StandardSphStepInPlace)->Apply(spsph::bench::node_counts)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

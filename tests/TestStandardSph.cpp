@@ -1,15 +1,18 @@
 // Standard SPH solver: conservation, a uniform state staying uniform, and the 1D elastic bar of
 // Section 5.2 against the analytic d'Alembert solution (with AV it follows the square wave; without
-// AV Standard SPH shows the tensile instability).
+// AV Standard SPH shows the tensile instability); a 2D block steps bitwise alike with the pair
+// gradients cached or evaluated in place.
 
 #include "BarAnalytic.hpp"
 #include "TestCommon.hpp"
 
 #include <spsph/core/Lattice.hpp>
 #include <spsph/core/SmoothingKernel.hpp>
+#include <spsph/core/materials/DruckerPrager.hpp>
 #include <spsph/core/materials/LinearElastic.hpp>
 #include <spsph/solver/StandardSphSolver.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -135,3 +138,60 @@ TEST(StandardSphBar, WithoutArtificialViscosityShowsTheTensileInstability) {
 }
 
 }  // namespace
+
+namespace {
+
+/// A 2D Drucker-Prager block under gravity with moving positions (the bench's step), `steps`
+/// steps with the pair gradients cached or evaluated in place; returns positions, velocities and
+/// stresses, flattened.
+std::vector<double> run_block(bool cache_pair_gradients, int steps) {
+  constexpr int D = 2;
+  const double dx = 0.01;
+  spsph::LatticeBlock<D> block;
+  block.count = {12, 10};
+  block.spacing = dx;
+  block.density = 2000;
+  auto nodes = spsph::make_lattice_nodes<D, MS>(block);
+  spsph::jitter_positions(nodes.position, 0.1 * dx, 7);
+  spsph::jitter_positions(nodes.velocity, 0.05, 8);  // a random velocity field, so that the AV acts
+  spsph::DruckerPrager soil;
+  soil.elastic.young_modulus = 8e7;
+  soil.elastic.poisson_ratio = 0.3;
+  soil.cohesion = 1e3;
+  soil.friction_angle = 30 * M_PI / 180;
+  spsph::StandardSphSettings<D> settings;
+  settings.smoothing_length = 1.2 * dx;
+  settings.dt = 0.2 * settings.smoothing_length / soil.sound_speed(2000.0);
+  settings.gravity[1] = -9.81;
+  settings.av_alpha = 0.1;
+  settings.av_beta = 0.1;
+  settings.update_positions = true;
+  settings.cache_pair_gradients = cache_pair_gradients;
+  spsph::StandardSphSolver<D, spsph::DruckerPrager, spsph::CubicSplineKernel<D>, Exec> solver(
+      nodes, soil, spsph::CubicSplineKernel<D>(settings.smoothing_length), settings, spsph::NodeConstraints<D, MS>());
+  for (int s = 0; s < steps; ++s) solver.step();
+  std::vector<double> state;
+  const auto x = spsph::test::to_host(solver.nodes().position);
+  const auto u = spsph::test::to_host(solver.nodes().velocity);
+  const auto sigma = spsph::test::to_host(solver.stress());
+  for (std::size_t i = 0; i < x.extent(0); ++i) {
+    for (int d = 0; d < D; ++d) state.push_back(x(i, d)), state.push_back(u(i, d));
+    for (std::size_t c = 0; c < sigma.extent(1); ++c) state.push_back(sigma(i, c));
+  }
+  return state;
+}
+
+}  // namespace
+
+TEST(StandardSphBlock, PairGradientsInPlaceAreBitwiseTheCachedOnes) {
+  const auto cached = run_block(true, 30), in_place = run_block(false, 30);
+  ASSERT_EQ(cached.size(), in_place.size());
+  std::size_t differ = 0;
+  double moved = 0;
+  for (std::size_t k = 0; k < cached.size(); ++k) {
+    differ += cached[k] != in_place[k];
+    moved = std::max(moved, std::abs(cached[k]));
+  }
+  EXPECT_EQ(differ, 0u);
+  EXPECT_TRUE(std::isfinite(moved) && moved > 0);
+}

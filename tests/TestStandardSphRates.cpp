@@ -4,7 +4,8 @@
 // lattice with random velocities, densities, masses and stresses, a list with a 30 % Verlet skin,
 // artificial viscosity, body force and damping; the symmetric form and CSPM's corrected difference
 // form with a random correction matrix; with the artificial stress of Eq. (4.82) (std::pow, R from
-// core/ArtificialStress.hpp); 1D, 2D and 3D.
+// core/ArtificialStress.hpp); 1D, 2D and 3D. The pair gradients evaluated in place
+// (KernelPairGradients) must give bitwise the rates of the cached ones.
 
 #include "TestCommon.hpp"
 
@@ -12,10 +13,13 @@
 #include <spsph/core/Lattice.hpp>
 #include <spsph/core/SmoothingKernel.hpp>
 #include <spsph/core/StressLayout.hpp>
+#include <spsph/core/materials/DruckerPrager.hpp>
 #include <spsph/kernels/MomentumRate.hpp>
 #include <spsph/kernels/NeighbourList.hpp>
+#include <spsph/kernels/PairGradients.hpp>
 #include <spsph/kernels/PairKernelCache.hpp>
 #include <spsph/kernels/StandardSphRates.hpp>
+#include <spsph/kernels/StressRate.hpp>
 #include <spsph/kernels/VelocityGradient.hpp>
 
 #include <algorithm>
@@ -85,17 +89,36 @@ void check_against_brute_force(bool cspm, Real artificial_stress_epsilon = 0) {
   const auto moving = spsph::moving_particles(nodes.velocity, nodes.mass, nodes.density);
   const Real exponent = 2.5;
   spsph::pack_standard_sph_sources(exec, moving, stress, cspm, artificial_stress_epsilon, sources);
-  if constexpr (Dim <= 2) {
-    if (artificial_stress_epsilon > 0)
-      spsph::compute_standard_sph_rates(exec, list, pairs, sources, stress, params, correction,
-                                        spsph::node_rates(grad, acc), spsph::NoBoundary<Dim>{},
-                                        spsph::make_artificial_stress_pairs<Dim>(kernel, exponent, dx));
-    else
-      spsph::compute_standard_sph_rates(exec, list, pairs, sources, stress, params, correction,
-                                        spsph::node_rates(grad, acc));
-  } else {
-    spsph::compute_standard_sph_rates(exec, list, pairs, sources, stress, params, correction,
-                                      spsph::node_rates(grad, acc));
+  const auto compute = [&](const auto& pair_source, const spsph::TensorField<Dim, MS>& g,
+                           const spsph::VectorField<Dim, MS>& a) {
+    if constexpr (Dim <= 2) {
+      if (artificial_stress_epsilon > 0) {
+        spsph::compute_standard_sph_rates(exec, list, pair_source, sources, stress, params, correction,
+                                          spsph::node_rates(g, a), spsph::NoBoundary<Dim>{},
+                                          spsph::make_artificial_stress_pairs<Dim>(kernel, exponent, dx));
+        return;
+      }
+    }
+    spsph::compute_standard_sph_rates(exec, list, pair_source, sources, stress, params, correction,
+                                      spsph::node_rates(g, a));
+  };
+  compute(pairs, grad, acc);
+  // The in-place pair gradients (no cache) give bitwise the same rates.
+  spsph::TensorField<Dim, MS> grad_in_place("grad_in_place", N);
+  spsph::VectorField<Dim, MS> acc_in_place("acc_in_place", N);
+  compute(spsph::KernelPairGradients<Dim, MS, spsph::CubicSplineKernel<Dim>>(nodes.position, nodes.position, kernel),
+          grad_in_place, acc_in_place);
+  exec.fence();
+  {
+    const auto g1 = spsph::test::to_host(grad), g2 = spsph::test::to_host(grad_in_place);
+    const auto a1 = spsph::test::to_host(acc), a2 = spsph::test::to_host(acc_in_place);
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < N; ++i)
+      for (int a = 0; a < Dim; ++a) {
+        differ += a1(i, a) != a2(i, a);
+        for (int b = 0; b < Dim; ++b) differ += g1(i, a, b) != g2(i, a, b);
+      }
+    EXPECT_EQ(differ, 0u) << "in-place pair gradients differ from the cached ones";
   }
   exec.fence();
   const auto grad_h = spsph::test::to_host(grad);
@@ -197,6 +220,92 @@ TEST(StandardSphRates, SourcesPackedForTheOtherFormAreRefused) {
   EXPECT_THROW(spsph::compute_standard_sph_rates(exec, list, pairs, sources, stress, params, correction,
                                                  spsph::node_rates(grad, acc)),
                std::invalid_argument);
+}
+
+// The stress rates computed in the stage loop (ParticleStressRates) are bitwise those of the
+// separate compute_stress_rate pass over the gradient the loop wrote: a Drucker-Prager soil with
+// random stresses, a third of them on the yield cone, and random velocities (plastic loading and
+// unloading both occur).
+TEST(StandardSphRates, StressRatesInTheLoopAreBitwiseTheSeparatePass) {
+  constexpr int D = 2, ns = spsph::StressLayout<D>::count;
+  const Real dx = 0.1;
+  spsph::LatticeBlock<D> block;
+  block.count[0] = block.count[1] = 10;
+  block.spacing = dx;
+  block.density = 2000;
+  auto nodes = spsph::make_lattice_nodes<D, MS>(block);
+  spsph::jitter_positions(nodes.position, 0.15 * dx, 3);
+  spsph::jitter_positions(nodes.velocity, 0.5, 4);
+  const std::size_t N = nodes.size();
+  spsph::DruckerPrager soil;
+  soil.elastic.young_modulus = 1.8e6;
+  soil.elastic.poisson_ratio = 0.3;
+  soil.cohesion = 5e3;
+  soil.friction_angle = 25 * M_PI / 180;
+  soil.prepare();
+  spsph::ComponentField<ns, MS> stress("stress", N);
+  spsph::ScalarField<MS> plastic("plastic", N);
+  {
+    spsph::test::Random rng(23);
+    auto s = Kokkos::create_mirror_view(stress);
+    for (std::size_t i = 0; i < N; ++i) {
+      spsph::SymTensor t;
+      t.xx = -2e4 * rng.uniform(), t.yy = -2e4 * rng.uniform(), t.zz = -2e4 * rng.uniform();
+      t.xy = 2e4 * (rng.uniform() - 0.5);
+      if (i % 3 == 0) t = soil.return_to_yield_surface(spsph::SymTensor(t) * 4.0, 0, 0);  // on the cone
+      spsph::store_stress<D>(s, static_cast<int>(i), t);
+    }
+    Kokkos::deep_copy(stress, s);
+  }
+  const spsph::CubicSplineKernel<D> kernel(1.2 * dx);
+  spsph::MomentumParameters<D> params;
+  params.av_alpha = params.av_beta = 0.1;
+  params.sound_speed = 30;
+  params.smoothing_length = kernel.h;
+  Exec exec;
+  const auto list = spsph::find_neighbours(exec, nodes.position, nodes.position, 1.1 * kernel.support_radius());
+  spsph::PairKernelCache<D, MS> pairs;
+  spsph::update_pair_kernel_cache(exec, list, nodes.position, nodes.position, kernel, pairs);
+  spsph::StandardSphSources<D, MS> sources;
+  spsph::pack_standard_sph_sources(exec, spsph::moving_particles(nodes.velocity, nodes.mass, nodes.density), stress,
+                                   false, 0.0, sources);
+  spsph::TensorField<D, MS> none, grad("grad", N);
+  spsph::VectorField<D, MS> acc("acc", N);
+  struct Rates {
+    spsph::ComponentField<ns, MS> stress;
+    spsph::ScalarField<MS> plastic, density;
+  };
+  const auto make = [&](const char* label) {
+    return Rates{spsph::ComponentField<ns, MS>(std::string(label) + ".stress", N),
+                 spsph::ScalarField<MS>(std::string(label) + ".plastic", N),
+                 spsph::ScalarField<MS>(std::string(label) + ".density", N)};
+  };
+  const Rates separate = make("separate"), fused = make("fused");
+  const Real time = 0.25;
+  spsph::compute_standard_sph_rates(exec, list, pairs, sources, stress, params, none, spsph::node_rates(grad, acc));
+  spsph::compute_stress_rate(exec, grad, stress, plastic, nodes.density, soil, time, separate.stress, separate.plastic,
+                             separate.density);
+  spsph::compute_standard_sph_rates(exec, list, pairs, sources, stress, params, none, spsph::node_rates(grad, acc),
+                                    spsph::NoBoundary<D>{}, spsph::NoArtificialStressPairs{},
+                                    spsph::particle_stress_rates<MS, D>(stress, plastic, nodes.density, soil, time,
+                                                                        fused.stress, fused.plastic, fused.density));
+  exec.fence();
+  const auto s1 = spsph::test::to_host(separate.stress), s2 = spsph::test::to_host(fused.stress);
+  const auto p1 = spsph::test::to_host(separate.plastic), p2 = spsph::test::to_host(fused.plastic);
+  const auto d1 = spsph::test::to_host(separate.density), d2 = spsph::test::to_host(fused.density);
+  std::size_t differ = 0, plastic_nodes = 0;
+  Real largest = 0;
+  for (std::size_t i = 0; i < N; ++i) {
+    for (int c = 0; c < ns; ++c) {
+      differ += s1(i, c) != s2(i, c);
+      largest = std::max(largest, std::abs(s1(i, c)));
+    }
+    differ += (p1(i) != p2(i)) + (d1(i) != d2(i));
+    plastic_nodes += p1(i) > 0;
+  }
+  EXPECT_EQ(differ, 0u);
+  EXPECT_GT(plastic_nodes, N / 10) << "too few nodes loading plastically for the test to mean anything";
+  EXPECT_TRUE(std::isfinite(largest) && largest > 0);
 }
 
 }  // namespace

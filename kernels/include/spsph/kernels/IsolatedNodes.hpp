@@ -28,16 +28,12 @@ int flag_nodes_without_stress_points(const ExecSpace& exec, const NeighbourList<
   return count;
 }
 
-/// u_i = 0 on the flagged nodes.
-template <class ExecSpace, int Dim, class MemorySpace>
-void zero_isolated_node_velocities(const ExecSpace& exec, const FlagField<MemorySpace>& isolated,
-                                   const VectorField<Dim, MemorySpace>& velocity) {
-  Kokkos::parallel_for(
-      "spsph::zero_isolated_nodes", Kokkos::RangePolicy<ExecSpace>(exec, 0, velocity.extent(0)),
-      KOKKOS_LAMBDA(const int i) {
-        if (isolated(i))
-          for (int d = 0; d < Dim; ++d) velocity(i, d) = 0;
-      });
+/// u_i = 0 if node i is flagged (per node, inside a phase's stage update).
+template <int Dim, class MemorySpace>
+KOKKOS_INLINE_FUNCTION void zero_velocity_if_isolated(const FlagField<MemorySpace>& isolated,
+                                                      const VectorField<Dim, MemorySpace>& velocity, int i) {
+  if (isolated(i))
+    for (int d = 0; d < Dim; ++d) velocity(i, d) = 0;
 }
 
 }  // namespace spsph

@@ -51,6 +51,19 @@ KOKKOS_INLINE_FUNCTION void zero_constrained_stress(const NodeConstraints<Dim, M
     if (smask & (1u << c)) stress(i, c) = 0;
 }
 
+/// The constraints of node i on the state (velocity, stress) at `time`: what apply_node_constraints
+/// does per node, for a stage update that handles node i in one go (StandardSphPhase).
+template <int Dim, class MemorySpace, class StressView>
+KOKKOS_INLINE_FUNCTION void constrain_node(const NodeConstraints<Dim, MemorySpace>& constraints,
+                                           const VectorField<Dim, MemorySpace>& velocity, const StressView& stress,
+                                           int i, int ncomp, Real time) {
+  const std::uint32_t vmask = constraints.fixed_velocity_mask(i);
+  const bool held = time <= constraints.fixed_velocity_until(i);
+  for (int d = 0; d < Dim; ++d)
+    if (vmask & (1u << d)) velocity(i, d) = held ? constraints.fixed_velocity(i, d) : Real(0);
+  zero_constrained_stress(constraints, stress, i, ncomp);
+}
+
 template <class ExecSpace, int Dim, class MemorySpace, class StressView>
 void apply_node_constraints(const ExecSpace& exec, const NodeConstraints<Dim, MemorySpace>& constraints,
                             const VectorField<Dim, MemorySpace>& velocity, const StressView& stress, Real time) {
@@ -58,13 +71,7 @@ void apply_node_constraints(const ExecSpace& exec, const NodeConstraints<Dim, Me
   const int ncomp = static_cast<int>(stress.extent(1));
   Kokkos::parallel_for(
       "spsph::node_constraints", Kokkos::RangePolicy<ExecSpace>(exec, 0, velocity.extent(0)),
-      KOKKOS_LAMBDA(const int i) {
-        const std::uint32_t vmask = constraints.fixed_velocity_mask(i);
-        const bool held = time <= constraints.fixed_velocity_until(i);
-        for (int d = 0; d < Dim; ++d)
-          if (vmask & (1u << d)) velocity(i, d) = held ? constraints.fixed_velocity(i, d) : Real(0);
-        zero_constrained_stress(constraints, stress, i, ncomp);
-      });
+      KOKKOS_LAMBDA(const int i) { constrain_node(constraints, velocity, stress, i, ncomp, time); });
 }
 
 /// The zero-stress part of apply_node_constraints alone: for a stress interpolated again onto the

@@ -1,19 +1,23 @@
 #pragma once
 // Both pair sums of a Standard SPH stage in one pass over each node's neighbours: the velocity
-// gradient (Eq. (4.18), for F_2) and the acceleration (Eq. (4.37) + AV + forces, F_1). Both depend
+// gradient (Eq. (4.18), for F_2) and the acceleration (Eq. (4.37) + AV + forces, F_1), and,
+// optionally, the node's stress rate from that gradient (Eqs. (4.39), (4.48)). Both depend
 // only on the stage state (u_s, sigma_s), so one traversal serves both: the positions, distance,
 // kernel gradient and CSPM correction of each pair are evaluated once instead of twice. The terms
 // are those of VelocityGradient.hpp and MomentumRate.hpp, written out on the packed source rows of
 // StandardSphSources.hpp (one row gathered per pair, no division per pair but the viscosity's).
-// Pair geometry and kernel gradients come from a PairKernelCache filled once per step. With the
-// artificial stress (ArtificialStressPairs), its pair term (4.82) is summed in the same pass.
+// Pair geometry and kernel gradients come from a PairGradients source (PairGradients.hpp): a
+// PairKernelCache filled once per step, or evaluated in place. With the artificial stress
+// (ArtificialStressPairs), its pair term (4.82) is summed in the same pass.
 
 #include <spsph/kernels/ArtificialStress.hpp>
 #include <spsph/kernels/BoundaryPolicy.hpp>
 #include <spsph/kernels/MomentumRate.hpp>
+#include <spsph/kernels/PairGradients.hpp>
 #include <spsph/kernels/PairKernelCache.hpp>
 #include <spsph/kernels/ParticleViews.hpp>
 #include <spsph/kernels/StandardSphSources.hpp>
+#include <spsph/kernels/StressRate.hpp>
 #include <spsph/kernels/VelocityGradient.hpp>
 
 #include <stdexcept>
@@ -26,21 +30,18 @@ namespace detail {
 /// The loop of compute_standard_sph_rates for one form: Cspm (the corrected gradient and the
 /// difference form of the stress divergence, Section 4.6) is a compile-time choice, so the pair
 /// loop carries no per-pair test of it (with the AV test dropped too: bench/README's A/B).
-template <bool Cspm, class ExecSpace, int Dim, class MemorySpace, class StressView, class Boundary,
-          class ArtificialStress>
-void standard_sph_rates_loop(const ExecSpace& exec, const NeighbourList<MemorySpace>& list,
-                             const PairKernelCache<Dim, MemorySpace>& pairs,
+template <bool Cspm, class ExecSpace, int Dim, class MemorySpace, class Pairs, class StressView, class Boundary,
+          class ArtificialStress, class StressRates>
+void standard_sph_rates_loop(const ExecSpace& exec, const NeighbourList<MemorySpace>& list, const Pairs& pairs,
                              const StandardSphSources<Dim, MemorySpace>& sources, const StressView& stress,
                              const MomentumParameters<Dim>& params,
                              const TensorField<Dim, MemorySpace>& cspm_correction,
                              const NodeRates<Dim, MemorySpace>& rates, const Boundary& boundary,
-                             const ArtificialStress& artificial_stress) {
+                             const ArtificialStress& artificial_stress, const StressRates& stress_rates) {
   using S = StandardSphSources<Dim, MemorySpace>;
   MomentumParameters<Dim> wall_params = params;  // boundary pairs: symmetric form (sigma_B = sigma_i)
   wall_params.cspm = false;
   const auto rows = sources.rows;
-  const auto xij_cache = pairs.xij;
-  const auto grad_w = pairs.grad_w;
   const auto velocity_gradient = rates.velocity_gradient;
   const auto acceleration = rates.acceleration;
   // Inside the loop, Cspm itself (not a constexpr local: nvcc would take that for a capture in
@@ -65,21 +66,11 @@ void standard_sph_rates_loop(const ExecSpace& exec, const NeighbourList<MemorySp
         Real acc[Dim] = {};
         Real grad[Dim][Dim] = {};
         for (int k = list.begin(i); k < list.end(i); ++k) {
-          Vec<Dim> dw;
-          bool inside = false;
-          for (int d = 0; d < Dim; ++d) {
-            dw[d] = grad_w(k, d);
-            inside = inside || dw[d] != 0;
-          }
-          if (!inside) continue;  // j = i, or beyond the support: every term is zero
-          const int j = list.neighbour(k);
-          Vec<Dim> xij, dwc, uij;
-          Real r2 = 0;
-          for (int d = 0; d < Dim; ++d) {
-            xij[d] = xij_cache(k, d);
-            r2 += xij[d] * xij[d];
-            uij[d] = ui[d] - rows(j, S::velocity + d);
-          }
+          int j;
+          Vec<Dim> xij, dw, dwc, uij;
+          Real r2;
+          if (!pairs.load(list, i, k, j, xij, r2, dw)) continue;  // j = i, or beyond the support
+          for (int d = 0; d < Dim; ++d) uij[d] = ui[d] - rows(j, S::velocity + d);
           for (int b = 0; b < Dim; ++b) {  // Eq. (4.79): grad~W = grad W . L_i
             dwc[b] = Cspm ? Real(0) : dw[b];
             if (Cspm)
@@ -128,6 +119,7 @@ void standard_sph_rates_loop(const ExecSpace& exec, const NeighbourList<MemorySp
           acceleration(i, a) = acc[a];
           for (int b = 0; b < Dim; ++b) velocity_gradient(i, a, b) = grad[a][b];
         }
+        stress_rates(i, grad);  // the node's stress, plastic strain and density rates, if asked for
       });
 }
 
@@ -136,35 +128,41 @@ void standard_sph_rates_loop(const ExecSpace& exec, const NeighbourList<MemorySp
 /// `sources`: the stage velocity, mass, density and stress term of every node, packed by
 /// pack_standard_sph_sources (with difference_form = params.cspm); `stress` the stage stress (the
 /// boundary terms use node i's own); `rates` receives the velocity gradient and acceleration;
-/// `boundary` adds its terms per node (BoundaryPolicy.hpp). Pairs whose kernel gradient is zero
+/// `boundary` adds its terms per node (BoundaryPolicy.hpp); `stress_rates` (ParticleStressRates,
+/// StressRate.hpp), when given, computes each node's stress, plastic strain and density rates from
+/// the velocity gradient just summed, instead of a separate compute_stress_rate pass (one kernel
+/// and one read of the gradient and stress fewer per stage). Pairs whose kernel gradient is zero
 /// (beyond the support, inside the list's Verlet skin) add nothing to any term and are skipped
 /// before their source row is read.
-template <class ExecSpace, int Dim, class MemorySpace, class StressView, class Boundary = NoBoundary<Dim>,
-          class ArtificialStress = NoArtificialStressPairs>
-void compute_standard_sph_rates(const ExecSpace& exec, const NeighbourList<MemorySpace>& list,
-                                const PairKernelCache<Dim, MemorySpace>& pairs,
+template <class ExecSpace, int Dim, class MemorySpace, class Pairs, class StressView, class Boundary = NoBoundary<Dim>,
+          class ArtificialStress = NoArtificialStressPairs, class StressRates = NoParticleStressRates>
+void compute_standard_sph_rates(const ExecSpace& exec, const NeighbourList<MemorySpace>& list, const Pairs& pairs,
                                 const StandardSphSources<Dim, MemorySpace>& sources, const StressView& stress,
                                 const MomentumParameters<Dim>& params,
                                 const nondeduced_t<TensorField<Dim, MemorySpace>>& cspm_correction,
                                 const NodeRates<Dim, MemorySpace>& rates, const Boundary& boundary = Boundary{},
-                                const ArtificialStress& artificial_stress = ArtificialStress{}) {
+                                const ArtificialStress& artificial_stress = ArtificialStress{},
+                                const StressRates& stress_rates = StressRates{}) {
   if (sources.difference_form != params.cspm)
     throw std::invalid_argument(std::string("compute_standard_sph_rates: the sources were packed for the ") +
                                 (sources.difference_form ? "CSPM difference" : "symmetric") +
                                 " form, the parameters ask for the other");
   if (ArtificialStress::active && !sources.has_artificial_stress)
     throw std::invalid_argument("compute_standard_sph_rates: the artificial stress needs sources packed with R");
+  const auto& gradients = pair_gradients(pairs);
+  if (!gradients.matches(list))
+    throw std::invalid_argument("compute_standard_sph_rates: the pair kernel cache is smaller than the list");
   if (sources.size() != list.num_targets() || rates.acceleration.extent(0) != list.num_targets())
     throw std::invalid_argument("compute_standard_sph_rates: sources, rates and list targets differ in length");
   if (list.num_targets() > 0 && (cspm_correction.extent(0) > 0) != params.cspm)
     throw std::invalid_argument(
         "compute_standard_sph_rates: CSPM needs both the correction matrices and params.cspm (or neither)");
   if (params.cspm)
-    detail::standard_sph_rates_loop<true>(exec, list, pairs, sources, stress, params, cspm_correction, rates, boundary,
-                                          artificial_stress);
+    detail::standard_sph_rates_loop<true>(exec, list, gradients, sources, stress, params, cspm_correction, rates,
+                                          boundary, artificial_stress, stress_rates);
   else
-    detail::standard_sph_rates_loop<false>(exec, list, pairs, sources, stress, params, cspm_correction, rates, boundary,
-                                           artificial_stress);
+    detail::standard_sph_rates_loop<false>(exec, list, gradients, sources, stress, params, cspm_correction, rates,
+                                           boundary, artificial_stress, stress_rates);
 }
 
 }  // namespace spsph

@@ -16,6 +16,12 @@ namespace spsph::rk4 {
 constexpr Real stage_time[4] = {0, 0.5, 0.5, 1};
 constexpr Real weight[4] = {1.0 / 6, 2.0 / 6, 2.0 / 6, 1.0 / 6};
 
+/// What a stage's update needs of the stage: b_s dt, c_{s+1} dt, and whether it is the first or last.
+struct StageUpdate {
+  Real weight_dt = 0, next_fraction_dt = 0;
+  bool first = false, last = false;
+};
+
 /// One of the four stages of a step of size dt.
 struct Stage {
   int index = 0;
@@ -31,42 +37,43 @@ struct Stage {
   Real rate_time(Real t0) const { return t0 + stage_time[index] * dt; }
   /// The time of the state this stage produces: the next stage's, or t0 + dt after the last.
   Real state_time(Real t0) const { return last() ? t0 + dt : t0 + next_fraction_dt(); }
+  StageUpdate update() const { return {weight_dt(), next_fraction_dt(), first(), last()}; }
 };
 
-/// acc += weight * dt * k; and, unless `last`, stage = base + next_fraction * dt * k.
-/// On the last stage, base becomes base + acc (the new state). Works on rank-1 and rank-2 Views.
+/// The update of one value: acc += weight * dt * k; and, unless `last`, stage = base + next_fraction
+/// * dt * k. On the last stage, base becomes base + acc (the new state). The scheme's arithmetic,
+/// written once: accumulate_stage and the fused per-node stage updates of the phases call it.
+KOKKOS_INLINE_FUNCTION void update_value(Real& base, Real k, Real& acc, Real& stage, const StageUpdate& u) {
+  const Real a = (u.first ? Real(0) : acc) + u.weight_dt * k;
+  if (u.last) {
+    base += a;
+    stage = base;
+  } else {
+    acc = a;
+    stage = base + u.next_fraction_dt * k;
+  }
+}
+
+/// update_value on every component of element i of rank-1 or rank-2 Views.
+template <class View>
+KOKKOS_INLINE_FUNCTION void update_element(const View& base, const View& k, const View& acc, const View& stage,
+                                           std::size_t i, const StageUpdate& u) {
+  if constexpr (static_cast<int>(View::rank) == 1) {
+    update_value(base(i), k(i), acc(i), stage(i), u);
+  } else {
+    const int nc = static_cast<int>(base.extent(1));
+    for (int c = 0; c < nc; ++c) update_value(base(i, c), k(i, c), acc(i, c), stage(i, c), u);
+  }
+}
+
+/// update_element over every element. Works on rank-1 and rank-2 Views.
 template <class ExecSpace, class View>
 void accumulate_stage(const ExecSpace& exec, const View& base, const View& k, const View& acc, const View& stage,
                       Real stage_weight_dt, Real next_fraction_dt, bool first, bool last) {
-  const std::size_t n = base.extent(0);
-  if constexpr (static_cast<int>(View::rank) == 1) {
-    Kokkos::parallel_for(
-        "spsph::rk4_stage", Kokkos::RangePolicy<ExecSpace>(exec, 0, n), KOKKOS_LAMBDA(const std::size_t i) {
-          const Real a = (first ? Real(0) : acc(i)) + stage_weight_dt * k(i);
-          if (last) {
-            base(i) += a;
-            stage(i) = base(i);
-          } else {
-            acc(i) = a;
-            stage(i) = base(i) + next_fraction_dt * k(i);
-          }
-        });
-  } else {
-    const int nc = static_cast<int>(base.extent(1));
-    Kokkos::parallel_for(
-        "spsph::rk4_stage", Kokkos::RangePolicy<ExecSpace>(exec, 0, n), KOKKOS_LAMBDA(const std::size_t i) {
-          for (int c = 0; c < nc; ++c) {
-            const Real a = (first ? Real(0) : acc(i, c)) + stage_weight_dt * k(i, c);
-            if (last) {
-              base(i, c) += a;
-              stage(i, c) = base(i, c);
-            } else {
-              acc(i, c) = a;
-              stage(i, c) = base(i, c) + next_fraction_dt * k(i, c);
-            }
-          }
-        });
-  }
+  const StageUpdate u{stage_weight_dt, next_fraction_dt, first, last};
+  Kokkos::parallel_for(
+      "spsph::rk4_stage", Kokkos::RangePolicy<ExecSpace>(exec, 0, base.extent(0)),
+      KOKKOS_LAMBDA(const std::size_t i) { update_element(base, k, acc, stage, i, u); });
 }
 
 /// One integrated quantity: `state` (phi^t, the particle set's own field, updated in place at the
@@ -93,7 +100,12 @@ struct Field {
   /// last stage, the new state in `state`).
   template <class ExecSpace>
   void accumulate(const ExecSpace& exec, const Stage& s) const {
-    accumulate_stage(exec, state, rate, acc, stage, s.weight_dt(), s.next_fraction_dt(), s.first(), s.last());
+    const StageUpdate u = s.update();
+    accumulate_stage(exec, state, rate, acc, stage, u.weight_dt, u.next_fraction_dt, u.first, u.last);
+  }
+  /// The same for element i alone, inside a kernel that updates several fields per element.
+  KOKKOS_INLINE_FUNCTION void accumulate_element(std::size_t i, const StageUpdate& u) const {
+    update_element(state, rate, acc, stage, i, u);
   }
   /// The state stage s produced: the next stage state, or the new state after the last stage.
   const View& produced(const Stage& s) const { return s.last() ? state : stage; }

@@ -4,10 +4,11 @@
 // the once-per-step move (4.113)-(4.115).
 //
 // Per RK4 stage (Section 4.6 order): velocity gradient and acceleration (stress divergence, AV,
-// boundary terms, body force, damping) in one pass over the pairs -> repulsive force, artificial
-// stress -> stress rate (Jaumann + material) and density rate -> stage update -> constraints and
-// stress return on the state it produced. Pair kernel data and CSPM matrices are refreshed once
-// per step (positions change only between steps).
+// artificial stress, boundary terms, body force, damping) in one pass over the pairs, which also
+// turns each node's gradient into its stress rate (Jaumann + material) and density rate ->
+// repulsive force -> stage update -> constraints and stress return on the state it produced.
+// Pair kernel data and CSPM matrices are refreshed once per step (positions change only between
+// steps).
 
 #include <spsph/core/NodeSet.hpp>
 #include <spsph/core/StressLayout.hpp>
@@ -109,27 +110,43 @@ class StandardSphPhase : public PhaseOutput<Dim, typename ExecSpace::memory_spac
     pack_standard_sph_sources(exec_, moving_particles(velocity_.stage, nodes_.mass, density), stress_rk_.stage,
                               params.cspm, epsilon, sources_);
     const auto rates = node_rates(velocity_gradient_, velocity_.rate);
-    if (epsilon > 0)  // with the artificial stress pair term of Eq. (4.82), in the same pass
-      compute_standard_sph_rates(
-          exec_, list_, pairs_, sources_, stress_rk_.stage, params, cspm_, rates, node_walls_,
-          make_artificial_stress_pairs<Dim>(kernel_, settings_.artificial_stress_exponent, settings_.lattice_spacing));
+    // The stress rate (Jaumann + material) and the density rate of each node come out of the same
+    // pass, from the velocity gradient it has just summed (bench/README: "Fewer passes per stage").
+    const auto stress_rates =
+        particle_stress_rates<memory_space, Dim>(stress_rk_.stage, plastic_rk_.stage, density, material_, t,
+                                                 stress_rk_.rate, plastic_rk_.rate, density_rk_.rate);
+    if (settings_.cache_pair_gradients)
+      compute_rates(pairs_, params, rates, epsilon, stress_rates);
     else
-      compute_standard_sph_rates(exec_, list_, pairs_, sources_, stress_rk_.stage, params, cspm_, rates, node_walls_);
+      compute_rates(KernelPairGradients<Dim, memory_space, Kernel>(nodes_.position, nodes_.position, kernel_), params,
+                    rates, epsilon, stress_rates);
     walls_.add_repulsion(exec_, repulsion_pairs_, nodes_.position, velocity_.rate);
-    compute_stress_rate<ExecSpace, Dim, memory_space>(exec_, velocity_gradient_, stress_rk_.stage, plastic_rk_.stage,
-                                                      density, material_, t, stress_rk_.rate, plastic_rk_.rate,
-                                                      density_rk_.rate);
   }
 
   /// Stage update, then constraints and the stress return on the state it produced (at time t).
+  /// Each is per node, so one kernel does all three for a node in turn: the same operations in the
+  /// same order as separate passes (bitwise), with one launch per stage instead of five or six.
   void advance_stage(const rk4::Stage& s, Real t) {
-    velocity_.accumulate(exec_, s);
-    stress_rk_.accumulate(exec_, s);
-    plastic_rk_.accumulate(exec_, s);
-    if (settings_.continuity_density) density_rk_.accumulate(exec_, s);
-    apply_node_constraints(exec_, constraints_, velocity_.produced(s), stress_rk_.produced(s), t);
-    return_stresses_to_yield_surface<ExecSpace, Dim, memory_space>(exec_, stress_rk_.produced(s),
-                                                                   plastic_rk_.produced(s), material_, t);
+    const rk4::StageUpdate update = s.update();
+    const auto velocity = velocity_, stress = stress_rk_;
+    const auto plastic = plastic_rk_, density = density_rk_;
+    const bool continuity = settings_.continuity_density;
+    const auto constraints = constraints_;
+    const auto velocity_out = velocity_.produced(s);
+    const auto stress_out = stress_rk_.produced(s);
+    const auto plastic_out = plastic_rk_.produced(s);
+    const int ncomp = stress_components;
+    const Material material = material_;
+    Kokkos::parallel_for(
+        "spsph::standard_sph_stage_update", Kokkos::RangePolicy<ExecSpace>(exec_, 0, nodes_.size()),
+        KOKKOS_LAMBDA(const int i) {
+          velocity.accumulate_element(i, update);
+          stress.accumulate_element(i, update);
+          plastic.accumulate_element(i, update);
+          if (continuity) density.accumulate_element(i, update);
+          if (constraints.any) constrain_node(constraints, velocity_out, stress_out, i, ncomp, t);
+          return_stress_to_yield_surface<Dim>(material, stress_out, plastic_out, i, t);
+        });
   }
 
   /// The once-per-step move (Eqs. (4.113)-(4.115)), the list refresh, and particle shifting.
@@ -191,6 +208,20 @@ class StandardSphPhase : public PhaseOutput<Dim, typename ExecSpace::memory_spac
   Fields stress_carrier() const override { return node_fields(); }
 
  private:
+  /// The stage loop on pair gradients from `pairs` (the cache, or evaluated in place).
+  template <class Pairs, class StressRates>
+  void compute_rates(const Pairs& pairs, const MomentumParameters<Dim>& params,
+                     const NodeRates<Dim, memory_space>& rates, Real epsilon, const StressRates& stress_rates) {
+    if (epsilon > 0)  // with the artificial stress pair term of Eq. (4.82), in the same pass
+      compute_standard_sph_rates(
+          exec_, list_, pairs, sources_, stress_rk_.stage, params, cspm_, rates, node_walls_,
+          make_artificial_stress_pairs<Dim>(kernel_, settings_.artificial_stress_exponent, settings_.lattice_spacing),
+          stress_rates);
+    else
+      compute_standard_sph_rates(exec_, list_, pairs, sources_, stress_rk_.stage, params, cspm_, rates, node_walls_,
+                                 NoArtificialStressPairs{}, stress_rates);
+  }
+
   /// After the positions moved: rebuild the list if the skin is used up (or `force`), then refresh
   /// everything that depends on the positions (pair kernel data, CSPM matrices).
   void refresh_neighbours(bool force) {
@@ -202,7 +233,8 @@ class StandardSphPhase : public PhaseOutput<Dim, typename ExecSpace::memory_spac
       ++list_builds_;
     }
     refresh_walls(rebuild);
-    update_pair_kernel_cache(exec_, list_, nodes_.position, nodes_.position, kernel_, pairs_);
+    if (settings_.cache_pair_gradients)
+      update_pair_kernel_cache(exec_, list_, nodes_.position, nodes_.position, kernel_, pairs_);
     if (settings_.cspm)
       compute_cspm_correction(exec_, list_, nodes_.position, nodes_.position, nodes_.mass, nodes_.density, kernel_,
                               cspm_);

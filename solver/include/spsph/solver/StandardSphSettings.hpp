@@ -19,6 +19,9 @@ struct StandardSphSettings : SphSettings<Dim> {
   /// free surface found by Marrone et al. (2010) (kernels/FreeSurface.hpp); 2D.
   bool particle_shifting = false;
   ParticleShiftingParameters shifting{};
+  /// Where the stage loops take x_ij and grad W_ij (kernels/PairGradients.hpp): a per-step pair
+  /// kernel cache (true), or evaluated in place each stage (false). Bitwise the same results.
+  bool cache_pair_gradients = true;
 };
 
 }  // namespace spsph

@@ -153,16 +153,38 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
   }
 
   /// Stage update; velocity constraints, isolated nodes and the stress return on its state (at t).
+  /// All per particle, so one kernel per particle set does them in turn: the nodes' update,
+  /// constraints and isolated-node velocities, then the stress-points' update and return (the same
+  /// operations in the same order as separate passes, with two launches per stage instead of six).
   void advance_stage(const rk4::Stage& s, Real t) {
-    velocity_.accumulate(exec_, s);
-    stress_.accumulate(exec_, s);
-    plastic_.accumulate(exec_, s);
-    if (settings_.continuity_density) density_.accumulate(exec_, s);
-    const auto& u = velocity_.produced(s);
-    apply_node_constraints(exec_, constraints_, u, node_stress_, t);
-    if (isolated_nodes_ > 0) zero_isolated_node_velocities(exec_, isolated_, u);
-    return_stresses_to_yield_surface<ExecSpace, Dim, memory_space>(exec_, stress_.produced(s), plastic_.produced(s),
-                                                                   material_, t);
+    const rk4::StageUpdate update = s.update();
+    const auto velocity = velocity_, density = density_;
+    const bool continuity = settings_.continuity_density;
+    const auto constraints = constraints_;
+    const auto velocity_out = velocity_.produced(s);
+    const auto node_stress = node_stress_;
+    const int ncomp = static_cast<int>(node_stress_.extent(1));
+    const auto isolated = isolated_;
+    const bool any_isolated = isolated_nodes_ > 0;
+    Kokkos::parallel_for(
+        "spsph::stress_particle_node_update", Kokkos::RangePolicy<ExecSpace>(exec_, 0, nodes_.size()),
+        KOKKOS_LAMBDA(const int i) {
+          velocity.accumulate_element(i, update);
+          if (continuity) density.accumulate_element(i, update);
+          if (constraints.any) constrain_node(constraints, velocity_out, node_stress, i, ncomp, t);
+          if (any_isolated) zero_velocity_if_isolated(isolated, velocity_out, i);  // Section 5.5.1's remedy
+        });
+    const auto stress = stress_, plastic = plastic_;
+    const auto stress_out = stress_.produced(s);
+    const auto plastic_out = plastic_.produced(s);
+    const Material material = material_;
+    Kokkos::parallel_for(
+        "spsph::stress_point_update", Kokkos::RangePolicy<ExecSpace>(exec_, 0, stress_.state.extent(0)),
+        KOKKOS_LAMBDA(const int j) {
+          stress.accumulate_element(j, update);
+          plastic.accumulate_element(j, update);
+          return_stress_to_yield_surface<Dim>(material, stress_out, plastic_out, j, t);
+        });
   }
 
   /// The once-per-step move of step number `step` (1 for the first), or, with positions fixed, the
