@@ -64,6 +64,21 @@ KNOWN_DISAGREEMENTS = {
         "1.65 s at dx = 0.08 m; the thesis's 1.4 s is at dx = 0.04 m, and Bui et al. find 2 s",
     ("coarse", "collapse_cohesive", "Standard SPH + artificial stress (eps = 0.5): fractures"):
         "one interior gap cell from 0.95 s at dx = 0.08 m (8 nodes across the band)",
+    # The inside approach (SP1-SP3) at dx = 0.08 m, the thesis's runs being at 0.04 m.
+    ("coarse", "collapse_cohesive", "inside SP1: stop time"):
+        "not stopped by 2.5 s: the toe (x = 4.5-4.8 m, y < 0.25 m) still slides at 0.1 m/s, 272 nodes above 1 cm/s",
+    ("coarse", "collapse_cohesive", "inside SP3: stop time"):
+        "not stopped by 2.5 s: the toe still slides at 0.08 m/s, 247 nodes above 1 cm/s",
+    ("coarse", "collapse_cohesive", "inside SP2: stop time"): "2.08 s, nearer Bui et al.'s 2 s than the thesis's 1.4 s",
+    ("coarse", "collapse_cohesive", "inside SP2: fractures"):
+        "the clumped pairs lie along the floor only (y = 0.06 m: the bottom row, placed 0.5 dx off the wall, lifted "
+        "by the repulsive force the inside approach needs, meets the row above); no gap cells",
+    ("coarse", "collapse_cohesive", "inside SP3: fractures"):
+        "the clumped pairs lie along the floor only (as SP2's), and one gap cell from 0.30 s",
+    ("coarse", "collapse_cohesive", "inside SP1: front height"):
+        "1.49 m: Stress-Particle fronts stand higher than Standard SPH + AS's (thesis 5.5.1; values withheld)",
+    ("coarse", "collapse_cohesive", "inside SP2: front height"): "1.53 m: as SP1's",
+    ("coarse", "collapse_cohesive", "inside SP3: front height"): "1.52 m: as SP1's",
     ("coarse", "collapse_cohesive", "outside IIB, velocity vector: front height"):
         "1.56 m: the thesis's 1.3 m is Standard SPH + AS / Bui; it finds Stress-Particle fronts higher "
         "(SP3 stiffer, its values withheld from our copy)",
