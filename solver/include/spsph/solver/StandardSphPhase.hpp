@@ -128,7 +128,8 @@ class StandardSphPhase : public PhaseOutput<Dim, typename ExecSpace::memory_spac
   /// same order as separate passes (bitwise), with one launch per stage instead of five or six.
   void advance_stage(const rk4::Stage& s, Real t) {
     const rk4::StageUpdate update = s.update();
-    const auto velocity = velocity_, stress = stress_rk_;
+    const auto velocity = velocity_;
+    const auto stress = stress_rk_;
     const auto plastic = plastic_rk_, density = density_rk_;
     const bool continuity = settings_.continuity_density;
     const auto constraints = constraints_;

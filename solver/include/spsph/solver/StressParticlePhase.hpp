@@ -158,7 +158,8 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
   /// operations in the same order as separate passes, with two launches per stage instead of six).
   void advance_stage(const rk4::Stage& s, Real t) {
     const rk4::StageUpdate update = s.update();
-    const auto velocity = velocity_, density = density_;
+    const auto velocity = velocity_;
+    const auto density = density_;
     const bool continuity = settings_.continuity_density;
     const auto constraints = constraints_;
     const auto velocity_out = velocity_.produced(s);
@@ -174,7 +175,8 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
           if (constraints.any) constrain_node(constraints, velocity_out, node_stress, i, ncomp, t);
           if (any_isolated) zero_velocity_if_isolated(isolated, velocity_out, i);  // Section 5.5.1's remedy
         });
-    const auto stress = stress_, plastic = plastic_;
+    const auto stress = stress_;
+    const auto plastic = plastic_;
     const auto stress_out = stress_.produced(s);
     const auto plastic_out = plastic_.produced(s);
     const Material material = material_;
