@@ -2,15 +2,20 @@
 """Regenerates docs/validation.md: every validation study, its reference, what we measure, the
 tolerance and the verdict, with the plots under docs/validation/.
 
-    tools/validate_all.py                 coarse versions of the cases (about 50 min on 2 cores)
-    tools/validate_all.py --full          the thesis's resolutions (hours)
+    tools/validate_all.py                 coarse versions of the cases (about 90 min on 2 cores)
+    tools/validate_all.py --full          the thesis's resolutions, and the collapse's convergence
+                                          from dx = 0.08 to 0.04 m (days on 2 cores; writes
+                                          docs/validation-full.md)
+    tools/validate_all.py --full --finest ... and to dx = 0.02 m
     tools/validate_all.py --only collapse_cohesive,material_point_paths
     tools/validate_all.py --check --doc build/openmp/validation.md   (ctest label `validation`)
     tools/validate_all.py --reuse         rewrite the report, rerunning only what changed
 
 --reuse takes a case's earlier run from --work when it was made with the same case, overrides and
 spsph binary (size and modification time, stamped in the run directory) and completed; the header
-says so. Known disagreements with a reference (KNOWN_DISAGREEMENTS) are reported as such and do
+says so. A run of the same stamp that was stopped (a signal, the end of a session) is continued
+from its last checkpoint (every CHECKPOINT_EVERY simulated seconds), so that a long --full
+invocation can be interrupted and run again with --reuse until it is done. Known disagreements with a reference (KNOWN_DISAGREEMENTS) are reported as such and do
 not fail --check; a row that starts to agree does, so that its entry is removed.
 
 The document is generated, never edited by hand: it records the date, machine, commit and mode
@@ -32,6 +37,9 @@ import subprocess
 import sys
 import time
 
+# Simulated seconds between the runs' checkpoints: a --reuse invocation resumes an interrupted run
+# (a signal, a session's end) from its last one instead of starting it again.
+CHECKPOINT_EVERY = 0.1
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 sys.path.insert(0, os.path.join(ROOT, "tools"))  # shear_bands
 
@@ -109,7 +117,10 @@ class Context:
         self.spsph = os.path.join(args.build, "apps", "spsph")
         self.work = args.work
         self.runs = {}
-        self.figures = os.path.join(os.path.dirname(os.path.abspath(args.doc)), "validation")
+        # Figures beside the document, in a folder named after it (docs/validation/, docs/validation-full/),
+        # so that the full mode's figures do not replace the coarse ones.
+        self.figure_folder = os.path.splitext(os.path.basename(args.doc))[0]
+        self.figures = os.path.join(os.path.dirname(os.path.abspath(args.doc)), self.figure_folder)
         os.makedirs(self.work, exist_ok=True)
         os.makedirs(self.figures, exist_ok=True)
 
@@ -124,19 +135,30 @@ class Context:
         st = os.stat(self.spsph)
         stamp = {"case": case, "sets": list(sets), "spsph": [st.st_size, st.st_mtime_ns]}
         stamp_file = os.path.join(out, "validate_all.stamp.json")
-        if self.args.reuse and os.path.exists(stamp_file):
+        if self.args.reuse and stamp_matches(stamp_file, stamp):
             try:
                 status = summary(out)["status"]
-                if json.load(open(stamp_file)) == stamp and (status == "completed" or
-                                                             (allow_diverged and status == "diverged")):
+                if status == "completed" or (allow_diverged and status == "diverged"):
                     print("  reused %s" % name, flush=True)
                     self.runs[key] = out
                     return out
             except (OSError, ValueError, KeyError):
                 pass
-        cmd = [self.spsph, "run", case, "--out", out, "--overwrite", "--quiet", "--threads", str(self.args.threads)]
-        for s in sets:
-            cmd += ["--set", s]
+        checkpoint = os.path.join(out, "checkpoint.h5")
+        if self.args.reuse and os.path.exists(checkpoint) and stamp_matches(stamp_file, stamp) and \
+                run_status(out) in ("interrupted", None):
+            # A run of this binary stopped (a signal, or killed before its summary): continue it from
+            # its last checkpoint, bitwise as if it had never stopped (docs/running.md).
+            cmd = [self.spsph, "run", "--restart", checkpoint, "--out", out, "--quiet"]
+            print("  resuming %s from its checkpoint" % name, flush=True)
+        else:
+            cmd = [self.spsph, "run", case, "--out", out, "--overwrite", "--quiet"]
+            for s in sets:
+                cmd += ["--set", s]
+            os.makedirs(out, exist_ok=True)
+            with open(stamp_file, "w") as f:  # before the run, so that an interrupted one can be resumed
+                json.dump(stamp, f)
+        cmd += ["--threads", str(self.args.threads), "--checkpoint-every", str(CHECKPOINT_EVERY)]
         env = dict(os.environ, OMP_WAIT_POLICY="passive", OMP_PROC_BIND="false")
         t0 = time.time()
         proc = subprocess.run(cmd, env=env, capture_output=True, text=True)
@@ -145,8 +167,6 @@ class Context:
         if proc.returncode != 0 and not diverged:
             raise RuntimeError("%s failed (%d):\n%s%s" % (" ".join(cmd), proc.returncode, proc.stdout, proc.stderr))
         print("  ran %s in %.0f s" % (name, time.time() - t0), flush=True)
-        with open(stamp_file, "w") as f:
-            json.dump(stamp, f)
         self.runs[key] = out
         return out
 
@@ -165,6 +185,22 @@ class Context:
 def summary(out):
     with open(os.path.join(out, "summary.json")) as f:
         return json.load(f)
+
+
+def run_status(out):
+    """summary.json's status of the run in `out`; None without a readable summary."""
+    try:
+        return summary(out).get("status")
+    except (OSError, ValueError):
+        return None
+
+
+def stamp_matches(stamp_file, stamp):
+    try:
+        with open(stamp_file) as f:
+            return json.load(f) == stamp
+    except (OSError, ValueError):
+        return False
 
 
 def final_free_surface(out):
@@ -321,6 +357,17 @@ for _n in (1, 2, 3):
         ("material.cohesion=5000.0", "stress_points.configuration=SP%d" % _n), "inside SP%d" % _n)
 
 
+def collapse_measures(out, dx):
+    """What the collapse studies report of a run: the final free surface's points and time, the
+    front height and front x, the height next to the left wall (x <= 2 dx), run-out, stop time."""
+    m = summary(out)["metrics"]
+    t_end, points = final_free_surface(out)
+    height, front = front_height(points, dx)
+    return {"metrics": m, "points": points, "t_end": t_end, "height": height, "front": front,
+            "wall_height": max(h for x, h in points if x <= 2 * dx), "runout": m["runout"],
+            "stop": m.get("stop_time")}
+
+
 def study_collapse_cohesive(ctx):
     plt = pyplot()
     rows = []
@@ -329,11 +376,10 @@ def study_collapse_cohesive(ctx):
     heights, wall_heights = {}, {}
     for name, (coarse, full, sets, label) in COLLAPSE_VARIANTS.items():
         out = ctx.run_case(full if ctx.args.full else coarse, "collapse_" + name, sets)
-        m = summary(out)["metrics"]
-        t_end, points = final_free_surface(out)
-        height, front = front_height(points, dx)
+        c = collapse_measures(out, dx)
+        m, t_end, points, height, front = c["metrics"], c["t_end"], c["points"], c["height"], c["front"]
         heights[name] = height
-        wall_heights[name] = max(h for x, h in points if x <= 2 * dx)  # next to the left wall
+        wall_heights[name] = c["wall_height"]
         ax.plot([p[0] for p in points], [p[1] for p in points], label=label)
         stop = m.get("stop_time")
         cracked = (m.get("fracture_gaps_max") or 0) > 0 or (m.get("clumped_nodes_max") or 0) > 0
@@ -378,6 +424,63 @@ def study_collapse_cohesive(ctx):
             "over the front-most 10 dx of the deposit.\n\n![final free surfaces](validation/"
             "collapse_cohesive_free_surface.png)" % ("dx = 0.04 m (the thesis's)" if ctx.args.full else
                                                      "dx = 0.08 m (coarse; the thesis uses 0.04 m)"))
+    return rows, text
+
+
+# The resolutions of the convergence study: dx [m], the case (coarse or full) and the overrides.
+# dx = 0.02 m keeps the thesis's Courant number (dt halved with dx) and the same 4 m x 2 m block.
+CONVERGENCE_LEVELS = [
+    (0.08, "coarse", ()),
+    (0.04, "full", ()),
+    (0.02, "full", ("dx=0.02", "block[0].count=[200,100]", "time.dt=7.5e-6")),
+]
+CONVERGENCE_INSIDE_ORIGIN = {0.02: "block[0].origin=[0.01,0.01]"}  # node-centred: half a dx in
+
+
+def study_collapse_convergence(ctx):
+    """The cohesive collapse of every method at dx = 0.08 and 0.04 m (and 0.02 m with --finest):
+    how far front height, run-out and stop time move with the resolution."""
+    plt = pyplot()
+    levels = [lv for lv in CONVERGENCE_LEVELS if lv[0] >= 0.04 or ctx.args.finest]
+    methods = [m for m in (ctx.args.convergence_methods.split(",") if ctx.args.convergence_methods else
+                           COLLAPSE_VARIANTS)]
+    rows = []
+    fig, ax = plt.subplots(figsize=(6, 3.6))
+    for method in methods:
+        coarse, full, base_sets, label = COLLAPSE_VARIANTS[method]
+        results = []
+        for dx, which, sets in levels:
+            extra = tuple(sets)
+            if method.startswith("sp") and dx in CONVERGENCE_INSIDE_ORIGIN:
+                extra += (CONVERGENCE_INSIDE_ORIGIN[dx],)
+            out = ctx.run_case(coarse if which == "coarse" else full, "convergence_%s_dx%g" % (method, dx),
+                               base_sets + extra)
+            results.append((dx, collapse_measures(out, dx)))
+        for dx, c in results:
+            rows.append(Row("%s, dx = %g m: front height, run-out, height at the left wall [m]; stop time [s]" % (
+                label, dx), "%.3f, %.3f, %.3f; %s" % (c["height"], c["runout"], c["wall_height"], "%.2f" % c["stop"]
+                                                      if c["stop"] else "not stopped by %.1f s" % c["t_end"]),
+                "-", "thesis 5.5.1 runs at dx = 0.04 m only", None))
+        changes = [(results[k][0], results[k + 1][0], results[k + 1][1]["height"] - results[k][1]["height"],
+                    results[k + 1][1]["runout"] - results[k][1]["runout"]) for k in range(len(results) - 1)]
+        for coarse_dx, fine_dx, dh, dr in changes:
+            rows.append(Row("%s: change from dx = %g to %g m: front height, run-out [m]" % (label, coarse_dx, fine_dx),
+                            "%+.3f, %+.3f" % (dh, dr), "-", "convergence (no reference)", None))
+        if len(changes) >= 2:  # three levels: does the change shrink as dx halves?
+            shrinks = abs(changes[1][2]) < abs(changes[0][2])
+            rows.append(Row("%s: front height changes less from 0.04 to 0.02 m than from 0.08 to 0.04 m" % label,
+                            "%.3f against %.3f" % (abs(changes[1][2]), abs(changes[0][2])), "yes (converging)",
+                            "convergence", "smaller", shrinks))
+        ax.plot([dx for dx, _ in results], [c["height"] for _, c in results], "o-", label=label)
+    ax.set_xscale("log")
+    ctx.save_figure(fig, ax, "dx [m]", "front height [m]", "Cohesive collapse: front height against dx",
+                    "collapse_convergence.png")
+    text = ("The cohesive collapse of the previous sections at each resolution, every method with its bundled "
+            "set-up: dx = 0.08 m (the coarse cases, dt = 1e-4 s), 0.04 m (the thesis's, dt = 1.5e-5 s)%s. The "
+            "thesis reports dx = 0.04 m only, so there is no reference: the rows say how far each measure moves "
+            "when dx halves.\n\n![front height against dx](validation/collapse_convergence.png)" %
+            (" and 0.02 m (dt = 7.5e-6 s, 20,000 nodes)" if ctx.args.finest else
+             "; 0.02 m is run with `--finest` (about 8x the cost of 0.04 m)"))
     return rows, text
 
 
@@ -750,6 +853,7 @@ STUDIES = [
     ("material_point_paths", "Material points along strain paths (RK4, return, Jaumann)", study_material_point_paths),
     ("collapse_cohesive", "Cohesive soil collapse (thesis 5.5.1, 6.3)", study_collapse_cohesive),
     ("collapse_sensitivity", "Cohesive collapse: what moves the front", study_collapse_sensitivity),
+    ("collapse_convergence", "Cohesive collapse: convergence in dx (--full only)", study_collapse_convergence),
     ("slopes_and_patch", "Vertical slopes (thesis 5.3) and the patch test", study_slopes_and_patch),
     ("strain_localisation", "Strain localisation with softening (thesis 5.4)", study_strain_localisation),
     ("water_tank_hydrostatic", "Hydrostatic tank (analytic)",
@@ -765,6 +869,9 @@ STUDIES = [
                  "(Stress-Particle soil, the thesis's dx = 0.2 m).")),
     ("debris_flow", "Debris flow on the 31 degree flume (thesis 8.5.3)", study_debris_flow),
 ]
+
+
+FULL_ONLY = {"collapse_convergence"}  # studies that need more than one resolution
 
 
 def machine():
@@ -795,14 +902,28 @@ def main():
     ap.add_argument("--full", action="store_true", help="the thesis's resolutions (hours)")
     ap.add_argument("--only", default="", help="comma-separated study ids: " + ", ".join(s[0] for s in STUDIES))
     ap.add_argument("--build", default=os.path.join(ROOT, "build", "openmp"), help="built tree (default build/openmp)")
-    ap.add_argument("--work", default=None, help="run directory (default BUILD/validation-work)")
-    ap.add_argument("--doc", default=os.path.join(ROOT, "docs", "validation.md"), help="document to write")
+    ap.add_argument("--work", default=None,
+                    help="run directory (default BUILD/validation-work, with --full BUILD/validation-work-full)")
+    ap.add_argument("--doc", default=None,
+                    help="document to write (default docs/validation.md, with --full docs/validation-full.md)")
+    ap.add_argument("--finest", action="store_true", help="with --full: the convergence study also at dx = 0.02 m")
+    ap.add_argument("--convergence-methods", default="",
+                    help="the convergence study's methods, comma-separated (default all: %s)" %
+                    ", ".join(COLLAPSE_VARIANTS))
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--check", action="store_true", help="exit 1 when any study fails")
     ap.add_argument("--reuse", action="store_true",
-                    help="reuse a completed run in --work of the same case, overrides and spsph binary")
+                    help="reuse a completed run in --work of the same case, overrides and spsph binary, "
+                    "and continue a stopped one from its checkpoint")
     args = ap.parse_args()
-    args.work = args.work or os.path.join(args.build, "validation-work")
+    # The full mode's runs go to their own directory: the same run names hold other resolutions.
+    args.work = args.work or os.path.join(args.build, "validation-work-full" if args.full else "validation-work")
+    args.doc = args.doc or os.path.join(ROOT, "docs", "validation-full.md" if args.full else "validation.md")
+    if args.finest and not args.full:
+        ap.error("--finest: only with --full")
+    for m in [m for m in args.convergence_methods.split(",") if m]:
+        if m not in COLLAPSE_VARIANTS:
+            ap.error("--convergence-methods: unknown method '%s' (known: %s)" % (m, ", ".join(COLLAPSE_VARIANTS)))
     known = {s[0] for s in STUDIES}
     only = [s for s in args.only.split(",") if s]
     for s in only:
@@ -819,12 +940,13 @@ def main():
     started = time.time()
     sections, failed, known = [], [], 0
     for sid, title, fn in STUDIES:
-        if only and sid not in only:
+        if (only and sid not in only) or (sid in FULL_ONLY and not args.full):
             continue
         print("== %s" % sid, flush=True)
         t0 = time.time()
         try:
             rows, text = fn(ctx)
+            text = text.replace("](validation/", "](%s/" % ctx.figure_folder)  # the figures' folder of this doc
         except Exception as e:  # a study that cannot run is a failure, reported as such
             rows, text = [Row("study ran", "no: %s" % str(e).splitlines()[0], "yes", "-", "yes", False)], ""
         mode = "full" if args.full else "coarse"
