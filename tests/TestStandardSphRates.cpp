@@ -285,7 +285,9 @@ TEST(StandardSphRates, StressRatesInTheLoopAreBitwiseTheSeparatePass) {
   spsph::compute_standard_sph_rates(exec, list, pairs, sources, stress, params, none, spsph::node_rates(grad, acc));
   spsph::compute_stress_rate(exec, grad, stress, plastic, nodes.density, soil, time, separate.stress, separate.plastic,
                              separate.density);
-  spsph::compute_standard_sph_rates(exec, list, pairs, sources, stress, params, none, spsph::node_rates(grad, acc),
+  // As the phase calls it: the acceleration only, the gradient not stored.
+  spsph::VectorField<D, MS> acc_fused("acc_fused", N);
+  spsph::compute_standard_sph_rates(exec, list, pairs, sources, stress, params, none, spsph::node_rates(acc_fused),
                                     spsph::NoBoundary<D>{}, spsph::NoArtificialStressPairs{},
                                     spsph::particle_stress_rates<MS, D>(stress, plastic, nodes.density, soil, time,
                                                                         fused.stress, fused.plastic, fused.density));
@@ -293,9 +295,11 @@ TEST(StandardSphRates, StressRatesInTheLoopAreBitwiseTheSeparatePass) {
   const auto s1 = spsph::test::to_host(separate.stress), s2 = spsph::test::to_host(fused.stress);
   const auto p1 = spsph::test::to_host(separate.plastic), p2 = spsph::test::to_host(fused.plastic);
   const auto d1 = spsph::test::to_host(separate.density), d2 = spsph::test::to_host(fused.density);
+  const auto a1 = spsph::test::to_host(acc), a2 = spsph::test::to_host(acc_fused);
   std::size_t differ = 0, plastic_nodes = 0;
   Real largest = 0;
   for (std::size_t i = 0; i < N; ++i) {
+    for (int d = 0; d < D; ++d) differ += a1(i, d) != a2(i, d);
     for (int c = 0; c < ns; ++c) {
       differ += s1(i, c) != s2(i, c);
       largest = std::max(largest, std::abs(s1(i, c)));

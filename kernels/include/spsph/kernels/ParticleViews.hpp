@@ -21,8 +21,8 @@ struct StressCarriers {
   StressView stress;
 };
 
-/// What a Standard SPH node loop writes: the velocity gradient (for the stress rate) and the
-/// acceleration.
+/// What a Standard SPH node loop writes: the acceleration and, when the View is not empty, the
+/// velocity gradient (a caller that takes the stress rate in the same loop needs no copy of it).
 template <int Dim, class MemorySpace>
 struct NodeRates {
   TensorField<Dim, MemorySpace> velocity_gradient;
@@ -46,6 +46,11 @@ template <int Dim, class MemorySpace>
 NodeRates<Dim, MemorySpace> node_rates(const TensorField<Dim, MemorySpace>& velocity_gradient,
                                        const VectorField<Dim, MemorySpace>& acceleration) {
   return {velocity_gradient, acceleration};
+}
+/// The acceleration only: the loop does not store the velocity gradient.
+template <int Dim, class MemorySpace>
+NodeRates<Dim, MemorySpace> node_rates(const VectorField<Dim, MemorySpace>& acceleration) {
+  return {TensorField<Dim, MemorySpace>(), acceleration};
 }
 
 }  // namespace spsph

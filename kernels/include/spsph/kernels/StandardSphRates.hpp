@@ -43,6 +43,7 @@ void standard_sph_rates_loop(const ExecSpace& exec, const NeighbourList<MemorySp
   wall_params.cspm = false;
   const auto rows = sources.rows;
   const auto velocity_gradient = rates.velocity_gradient;
+  const bool store_gradient = velocity_gradient.extent(0) > 0;
   const auto acceleration = rates.acceleration;
   // Inside the loop, Cspm itself (not a constexpr local: nvcc would take that for a capture in
   // an `if constexpr`) selects grad~W for both gradients and CSPM's stress divergence.
@@ -115,10 +116,10 @@ void standard_sph_rates_loop(const ExecSpace& exec, const NeighbourList<MemorySp
         load_stress_matrix<Dim>(stress, i, si);
         boundary.node_terms(wall_params, i, si, rho_i, ui, acc, grad);
         finish_acceleration<Dim>(params, ui, acc);
-        for (int a = 0; a < Dim; ++a) {
-          acceleration(i, a) = acc[a];
-          for (int b = 0; b < Dim; ++b) velocity_gradient(i, a, b) = grad[a][b];
-        }
+        for (int a = 0; a < Dim; ++a) acceleration(i, a) = acc[a];
+        if (store_gradient)
+          for (int a = 0; a < Dim; ++a)
+            for (int b = 0; b < Dim; ++b) velocity_gradient(i, a, b) = grad[a][b];
         stress_rates(i, grad);  // the node's stress, plastic strain and density rates, if asked for
       });
 }
@@ -127,7 +128,8 @@ void standard_sph_rates_loop(const ExecSpace& exec, const NeighbourList<MemorySp
 
 /// `sources`: the stage velocity, mass, density and stress term of every node, packed by
 /// pack_standard_sph_sources (with difference_form = params.cspm); `stress` the stage stress (the
-/// boundary terms use node i's own); `rates` receives the velocity gradient and acceleration;
+/// boundary terms use node i's own); `rates` receives the acceleration and, unless its View is
+/// empty (node_rates(acceleration)), the velocity gradient;
 /// `boundary` adds its terms per node (BoundaryPolicy.hpp); `stress_rates` (ParticleStressRates,
 /// StressRate.hpp), when given, computes each node's stress, plastic strain and density rates from
 /// the velocity gradient just summed, instead of a separate compute_stress_rate pass (one kernel
@@ -152,7 +154,8 @@ void compute_standard_sph_rates(const ExecSpace& exec, const NeighbourList<Memor
   const auto& gradients = pair_gradients(pairs);
   if (!gradients.matches(list))
     throw std::invalid_argument("compute_standard_sph_rates: the pair kernel cache is smaller than the list");
-  if (sources.size() != list.num_targets() || rates.acceleration.extent(0) != list.num_targets())
+  if (sources.size() != list.num_targets() || rates.acceleration.extent(0) != list.num_targets() ||
+      (rates.velocity_gradient.extent(0) > 0 && rates.velocity_gradient.extent(0) != list.num_targets()))
     throw std::invalid_argument("compute_standard_sph_rates: sources, rates and list targets differ in length");
   if (list.num_targets() > 0 && (cspm_correction.extent(0) > 0) != params.cspm)
     throw std::invalid_argument(

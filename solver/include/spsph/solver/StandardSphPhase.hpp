@@ -70,7 +70,6 @@ class StandardSphPhase : public PhaseOutput<Dim, typename ExecSpace::memory_spac
       auto rho0 = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Kokkos::subview(nodes_.density, 0));
       sound_speed_ = material_.sound_speed(rho0());
     }
-    velocity_gradient_ = TensorField<Dim, memory_space>("nodes.velocity_gradient", n);
     if (settings.artificial_stress_epsilon > 0 && !(settings.lattice_spacing > 0))
       throw std::invalid_argument("StandardSphPhase: artificial stress needs lattice_spacing > 0");
     if (settings.cspm) cspm_ = TensorField<Dim, memory_space>("nodes.cspm_inverse", n);
@@ -109,7 +108,7 @@ class StandardSphPhase : public PhaseOutput<Dim, typename ExecSpace::memory_spac
     const Real epsilon = Dim <= 2 ? settings_.artificial_stress_epsilon : Real(0);
     pack_standard_sph_sources(exec_, moving_particles(velocity_.stage, nodes_.mass, density), stress_rk_.stage,
                               params.cspm, epsilon, sources_);
-    const auto rates = node_rates(velocity_gradient_, velocity_.rate);
+    const auto rates = node_rates(velocity_.rate);  // the gradient stays in the loop
     // The stress rate (Jaumann + material) and the density rate of each node come out of the same
     // pass, from the velocity gradient it has just summed (bench/README: "Fewer passes per stage").
     const auto stress_rates =
@@ -290,7 +289,6 @@ class StandardSphPhase : public PhaseOutput<Dim, typename ExecSpace::memory_spac
   rk4::Field<Stress> stress_rk_;
   rk4::Field<Scalar> plastic_rk_, density_rk_;
   Vector u_old_, displacement_, displacement_scratch_;
-  TensorField<Dim, memory_space> velocity_gradient_;
   TensorField<Dim, memory_space> cspm_;  // empty unless settings.cspm
   FlagField<memory_space> surface_;      // particle shifting: free-surface flags, lambda, normals
   Scalar lambda_;
