@@ -182,6 +182,11 @@ class Context:
         plt.close(fig)
 
 
+# The test binaries the studies run hold 25-300 particles: one thread, and no spinning while
+# waiting, or a busy second core slows them a hundredfold (a 1 s test took over 10 min).
+TEST_ENV = dict(os.environ, OMP_NUM_THREADS="1", OMP_WAIT_POLICY="passive", OMP_PROC_BIND="false")
+
+
 def summary(out):
     with open(os.path.join(out, "summary.json")) as f:
         return json.load(f)
@@ -243,7 +248,7 @@ def material_point_bounds():
 def study_material_point_paths(ctx):
     binary = os.path.join(ctx.args.build, "tests", "TestMaterialPointPaths")
     report = os.path.join(ctx.work, "material_point_paths.json")
-    proc = subprocess.run([binary, "--gtest_output=json:" + report], capture_output=True, text=True)
+    proc = subprocess.run([binary, "--gtest_output=json:" + report], capture_output=True, text=True, env=TEST_ENV)
     results = {}
     for suite in json.load(open(report))["testsuites"]:
         for t in suite["testsuite"]:
@@ -740,7 +745,7 @@ def study_slopes_and_patch(ctx):
                         abs(fos - 0.255) <= 0.02 if asserted else None))
     binary = os.path.join(ctx.args.build, "tests", "TestStressParticlePatch")
     report = os.path.join(ctx.work, "patch_test.json")
-    proc = subprocess.run([binary, "--gtest_output=json:" + report], capture_output=True, text=True)
+    proc = subprocess.run([binary, "--gtest_output=json:" + report], capture_output=True, text=True, env=TEST_ENV)
     tests = [t for suite in json.load(open(report))["testsuites"] for t in suite["testsuite"]]
     passed = sum(1 for t in tests if not t.get("failures"))
     worst = {}
