@@ -19,20 +19,24 @@ strain_localisation*.toml: base fixed, top u_y and sigma_xy held, free side(s) w
 or the symmetry side), and prints the largest growth rate Re(lambda) in units of c_bar / dx
 (c_bar = sqrt(E / rho)), for the plain form and the three CSPM variants.
 
-What it shows (2026-12-21; 9 x 25 nodes, h = dx, nu = 0.3):
-- Free on all sides, no traction constraint: the plain form has no growing mode (max Re(lambda)
-  1e-15); CSPM both grows at 1.08 c_bar / dx, CSPM divergence only at 0.74, the corrected gradient
-  only at 0.012. The fastest mode is an odd-even pattern of u_x along the free side, decaying by
-  0.18 per column inward, with zero frequency (a negative stiffness, not a flutter).
-- With the sample's conditions (zero traction held on the free side): plain 0.0083, CSPM both
-  0.029 c_bar / dx (41 x 81 nodes, by ARPACK: 0.0046 and 0.022).
-- **Not reconciled with spsph:** the elastic sample by spsph with method.cspm = true on the same
-  9 x 25 lattice (cases/strain_localisation_std.toml made elastic, top pulled at 0.5 m/s) grows an
-  odd-even mode of u_x and u_y on its free side at about 0.12 c_bar / dx (1900 1/s; 41 x 81 nodes:
-  0.16, 2500 1/s), 4x this analysis's rate, and linearly in the pull speed (0.5, 0.05, 0.005 m/s:
-  the same rate). So either spsph's CSPM with held stress components is not what is written here,
-  or this model misses a term; which one is still open. (Without the free side's stress held the
-  analysis gives 1.08 again, so the hold is not simply missing in spsph either.)
+What it shows (2026-12-21; h = dx, nu = 0.3, face nodes at half volume as spsph's node-centred
+blocks):
+- Free on all sides with nothing held and all volumes equal (the same operators, not an option of
+  this tool): the plain form has no growing mode (max
+  Re(lambda) 1e-15); CSPM both grows at 1.08 c_bar / dx, CSPM divergence only at 0.74, the
+  corrected gradient only at 0.012. The fastest mode is an odd-even pattern of u_x along the free
+  side, decaying by 0.18 per column inward, with zero frequency (a negative stiffness, not a
+  flutter).
+- With the sample's conditions (9 x 25 nodes): plain 0.017, CSPM both 0.123, divergence only 0.088,
+  gradient only 0.028 c_bar / dx. At the sample's 41 x 81 nodes (scipy's ARPACK on the sparse
+  form, not in this tool): CSPM both 0.145, again with zero frequency.
+- spsph's elastic sample with CSPM (tests/data/cases/cspm_free_side_elastic.toml, 9 x 25 nodes)
+  grows at 0.118 c_bar / dx (1880 1/s) and diverges at 6.6 ms; the 41 x 81 sample at about 0.15
+  (2500 1/s), diverging at 6.4 ms. The rate does not depend on the pull speed (0.5, 0.05, 0.005
+  m/s), as a linear instability's must not. `tools/validate_all.py`'s study cspm_free_side asserts
+  the 9 x 25 rate within 10 % of this tool's.
+- The face nodes' half volumes matter: with all volumes equal the held-traction sample gives 0.029,
+  and this model did not reproduce spsph's one-step result until they were put in.
 
     tools/cspm_modes.py                   the table
     tools/cspm_modes.py --nx 9 --ny 25    lattice size (nodes); the unstable mode lives on the free side
@@ -111,13 +115,23 @@ def sample_constraints(x, nx, ny, left):
     return held_u.ravel(), held_s.ravel()
 
 
-def largest_growth(nx, ny, h_over_dx, cspm_gradient, cspm_divergence, left="symmetry", nu=0.3):
+def lattice_volumes(x, nx, ny, face_fractions=True):
+    """Node volumes of a node-centred block (dx = 1): with face_fractions (spsph's default,
+    block.face_volume_fractions), 1/2 on the faces and 1/4 at the corners."""
+    v = np.ones(len(x))
+    if face_fractions:
+        v *= np.where((x[:, 0] == 0) | (x[:, 0] == nx - 1), 0.5, 1.0)
+        v *= np.where((x[:, 1] == 0) | (x[:, 1] == ny - 1), 0.5, 1.0)
+    return v
+
+
+def largest_growth(nx, ny, h_over_dx, cspm_gradient, cspm_divergence, left="symmetry", nu=0.3, face_fractions=True):
     """The largest Re(lambda) [c_bar / dx] and the number of growing modes, on an nx x ny lattice
     (dx = 1, E = rho = 1, so c_bar = 1), with the sample's conditions."""
     X, Y = np.meshgrid(np.arange(float(nx)), np.arange(float(ny)))
     x = np.c_[X.ravel(), Y.ravel()]
     n = len(x)
-    G, D = operators(x, np.ones(n), h_over_dx, cspm_gradient, cspm_divergence)
+    G, D = operators(x, lattice_volumes(x, nx, ny, face_fractions), h_over_dx, cspm_gradient, cspm_divergence)
     A = np.block([[np.zeros((2 * n, 2 * n)), D],
                   [np.kron(np.eye(n), plane_strain_hooke(1.0, nu)) @ G, np.zeros((4 * n, 4 * n))]])
     held_u, held_s = sample_constraints(x, nx, ny, left)

@@ -854,6 +854,52 @@ def study_debris_flow(ctx):
     return rows, text
 
 
+def study_cspm_free_side(ctx):
+    """Why CSPM diverges at a free side: spsph's growing odd-even mode against the eigenvalues of
+    the linearised equations (tools/cspm_modes.py), on the same lattice and conditions."""
+    import numpy as np
+    import cspm_modes
+
+    case = os.path.join(ROOT, "tests", "data", "cases", "cspm_free_side_elastic.toml")
+    out = ctx.run_case(case, "cspm_free_side_elastic", allow_diverged=True)
+    rows_csv = list(csv.DictReader(open(os.path.join(out, "probes.csv"))))
+    t = np.array([float(r["time"]) for r in rows_csv])
+    mode = np.array([max(abs(float(r["ux_a"]) - float(r["ux_b"])), abs(float(r["uy_a"]) - float(r["uy_b"]))) / 2
+                     for r in rows_csv])
+    # The exponential phase: from 1 m/s (the pull's own response is 0.1-0.3 m/s) to 100 m/s.
+    start = int(np.flatnonzero(mode >= 1.0)[0]) if (mode >= 1.0).any() else len(t)
+    end = int(np.flatnonzero(mode > 100.0)[0]) if (mode > 100.0).any() else len(t)
+    c_over_dx = math.sqrt(8e7 / 2000.0) / 0.0125  # c_bar / dx of the case
+    measured = np.polyfit(t[start:end], np.log(mode[start:end]), 1)[0] / c_over_dx if end - start > 20 else float("nan")
+    predicted = {label: cspm_modes.largest_growth(9, 25, 1.0, cg, cd)[0] for label, cg, cd in cspm_modes.VARIANTS}
+    both = cspm_modes.VARIANTS[1][0]
+    rows = [Row("linearised equations, %s: largest growth rate [c_bar / dx]" % label, "%.4f" % rate, "-",
+                "eigenvalues (tools/cspm_modes.py)", None) for label, rate in predicted.items()]
+    rows.append(Row("spsph, CSPM both: growth rate of the free side's odd-even mode [c_bar / dx] (fit of "
+                    "log amplitude from 1 to 100 m/s)", "%.4f" % measured, "%.4f" % predicted[both],
+                    "eigenvalues of the same lattice (tools/cspm_modes.py)", "+-10 %",
+                    abs(measured - predicted[both]) <= 0.1 * predicted[both]))
+    status = summary(out)
+    rows.append(Row("spsph, CSPM both: the elastic sample diverges at [s]", "%.4f" % status["final_time"] if
+                    status.get("status") == "diverged" else "did not diverge (%s)" % status.get("status"), "-",
+                    "-", None))
+    text = ("Why the strain-localisation sample runs without the thesis's CSPM (Section 5.4 above). With "
+            "positions fixed and an elastic material the semi-discrete equations are linear, du/dt = D sigma, "
+            "dsigma/dt = C G u; `tools/cspm_modes.py` builds D and G from the pair sums in numpy (independently "
+            "of spsph's kernels, the cubic spline written out, the face nodes' half volumes) and finds their "
+            "eigenvalues on a 9 x 25 lattice with the sample's conditions (base fixed, symmetry side, free side "
+            "at zero traction, pulled top). The plain form (Eqs. (4.18), (4.37)) makes D the negative adjoint "
+            "of G, and with the free side's tractions held it grows only weakly; CSPM's corrected gradient and "
+            "difference-form divergence (Section 4.6) break that symmetry at the free side and grow an "
+            "odd-even mode of the free side's nodes without oscillation (a negative stiffness). spsph's elastic "
+            "sample (`tests/data/cases/cspm_free_side_elastic.toml`, CSPM on) grows at that rate and diverges: "
+            "the instability is the discretisation's, not a defect of our implementation. (Checked by hand on "
+            "2026-12-21: one RK4 step of the numpy model from a velocity pulse at the free side matched "
+            "spsph's to 1e-4 relative, the rest being the Jaumann term the linear model leaves out.) The thesis reports no such growth; "
+            "its sample's exact conditions are not given (Fig. 5.9 is an image).")
+    return rows, text
+
+
 STUDIES = [
     ("bar_1d", "1D elastic bar (thesis 5.2, Fig. 5.1)", study_bar),
     ("material_point_paths", "Material points along strain paths (RK4, return, Jaumann)", study_material_point_paths),
@@ -862,6 +908,7 @@ STUDIES = [
     ("collapse_convergence", "Cohesive collapse: convergence in dx (--full only)", study_collapse_convergence),
     ("slopes_and_patch", "Vertical slopes (thesis 5.3) and the patch test", study_slopes_and_patch),
     ("strain_localisation", "Strain localisation with softening (thesis 5.4)", study_strain_localisation),
+    ("cspm_free_side", "CSPM at a free side: the growing mode against the linearised equations", study_cspm_free_side),
     ("water_tank_hydrostatic", "Hydrostatic tank (analytic)",
      water_study("water_tank_hydrostatic", "water_tank_hydrostatic", "check_hydrostatic.py", [], [],
                  "Still water after a gravity ramp: p_w = rho_w g (H - y) at every interior node (analytic).")),
