@@ -458,8 +458,9 @@ def study_collapse_convergence(ctx):
             extra = tuple(sets)
             if method.startswith("sp") and dx in CONVERGENCE_INSIDE_ORIGIN:
                 extra += (CONVERGENCE_INSIDE_ORIGIN[dx],)
-            out = ctx.run_case(coarse if which == "coarse" else full, "convergence_%s_dx%g" % (method, dx),
-                               base_sets + extra)
+            # At dx = 0.04 m the run of the cohesive-collapse study itself (same name, so --reuse finds it).
+            name = "collapse_" + method + ("" if which == "full" and not extra else "_dx%g" % dx)
+            out = ctx.run_case(coarse if which == "coarse" else full, name, base_sets + extra)
             results.append((dx, collapse_measures(out, dx)))
         for dx, c in results:
             rows.append(Row("%s, dx = %g m: front height, run-out, height at the left wall [m]; stop time [s]" % (
