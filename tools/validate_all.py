@@ -68,6 +68,13 @@ class Row:
 # Disagreements with the reference that are measured, understood as far as we can and reported,
 # by (mode, study, row quantity prefix). Each is a finding for the notes, not a tolerance to tune.
 KNOWN_DISAGREEMENTS = {
+    # Standard SPH + AS at the thesis's dx = 0.04 m (measured 2026-12-21, 166,667 steps).
+    ("full", "collapse_cohesive", "Standard SPH + artificial stress (eps = 0.5): stop time"):
+        "1.85 s (1.65 s at dx = 0.08 m): between the thesis's 1.4 s and Bui et al.'s 2 s",
+    ("full", "collapse_cohesive", "Standard SPH + artificial stress (eps = 0.5): front height"):
+        "1.20 m (1.34 m at dx = 0.08 m): the front falls by 0.14 m as dx halves, so not converged at 0.08 m",
+    ("full", "collapse_cohesive", "Standard SPH + artificial stress (eps = 0.5): fractures"):
+        "one interior gap cell, as at dx = 0.08 m",
     ("coarse", "collapse_cohesive", "Standard SPH + artificial stress (eps = 0.5): stop time"):
         "1.65 s at dx = 0.08 m; the thesis's 1.4 s is at dx = 0.04 m, and Bui et al. find 2 s",
     ("coarse", "collapse_cohesive", "Standard SPH + artificial stress (eps = 0.5): fractures"):
