@@ -454,8 +454,7 @@ def study_collapse_convergence(ctx):
     how far front height, run-out and stop time move with the resolution."""
     plt = pyplot()
     levels = [lv for lv in CONVERGENCE_LEVELS if lv[0] >= 0.04 or ctx.args.finest]
-    methods = [m for m in (ctx.args.convergence_methods.split(",") if ctx.args.convergence_methods else
-                           COLLAPSE_VARIANTS)]
+    methods = ctx.args.convergence_methods.split(",") if ctx.args.convergence_methods else list(COLLAPSE_VARIANTS)
     rows = []
     fig, ax = plt.subplots(figsize=(6, 3.6))
     for method in methods:
@@ -524,16 +523,14 @@ def study_collapse_sensitivity(ctx):
         for name, sets, source in variants:
             out = ctx.run_case(case, "collapse_" + method + ("" if not sets else "_" + re.sub(r"\W+", "_", sets[0])),
                                base_sets + sets)
-            m = summary(out)["metrics"]
-            _, points = final_free_surface(out)
-            height, front = front_height(points, dx)
-            stop = m.get("stop_time")
-            values = (height, m["runout"], stop)
+            c = collapse_measures(out, dx)
+            height, stop = c["height"], c["stop"]
+            values = (height, c["runout"], stop)
             if base is None:
                 base = values
-            delta = "" if values is base else " (%+.3f m, %+.3f m)" % (height - base[0], m["runout"] - base[1])
+            delta = "" if values is base else " (%+.3f m, %+.3f m)" % (height - base[0], c["runout"] - base[1])
             rows.append(Row("%s, %s: front height, run-out [m]; stop time [s]" % (label, name),
-                            "%.3f, %.3f%s; %s" % (height, m["runout"], delta, "%.2f" % stop if stop else "not stopped"),
+                            "%.3f, %.3f%s; %s" % (height, c["runout"], delta, "%.2f" % stop if stop else "not stopped"),
                             "-", source, None))
     text = ("Standard SPH + artificial stress (the thesis's comparison for Bui et al.), %s, one change at a time "
             "against the bundled set-up; the differences to it in brackets. The thesis finds its material "
