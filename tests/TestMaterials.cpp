@@ -764,6 +764,10 @@ TEST(DruckerPragerPrepare, MemoisedConstantsEqualTheDirectOnesAndNeverGoStale) {
   dp.dilatancy_angle = 5 * kPi / 180;
   EXPECT_EQ(dp.tan_phi(), std::tan(30 * kPi / 180));
   EXPECT_EQ(dp.sin_psi(), std::sin(5 * kPi / 180));
+  const Real root30 = std::sqrt(9 + 12 * std::tan(30 * kPi / 180) * std::tan(30 * kPi / 180));
+  EXPECT_EQ(dp.cone().alpha_phi, std::tan(30 * kPi / 180) / root30);  // the cone follows the angle
+  dp.cohesion *= 2;                                                   // and the cohesion
+  EXPECT_EQ(dp.cone().k_c, 3 * dp.cohesion / root30);
 }
 
 }  // namespace

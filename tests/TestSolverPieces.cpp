@@ -121,6 +121,26 @@ TEST(ArtificialViscosity, MatchesEquations471To473) {
       }
 }
 
+TEST(ArtificialViscosity, BranchFreeFormIsBitwiseTheEarlyReturn) {
+  // artificial_viscosity has no branch on the sign of u.x (bench/README, "The viscosity's
+  // branch"). It must give bitwise what the printed form with an early return gives: the same
+  // value for approaching pairs, and +0 (not -0) for receding ones, u.x = -0 and u.x = 0.
+  const double h = 0.048, c = 600, alpha = 0.1, beta = 0.1, rho_i = 1850;
+  const auto early_return = [&](double u_dot_x, double r2, double rho_j) {
+    if (u_dot_x >= 0) return 0.0;
+    const double phi = h * u_dot_x / (r2 + 0.01 * h * h);
+    return (-alpha * c * phi + beta * phi * phi) / (0.5 * (rho_i + rho_j));
+  };
+  for (double u_dot_x : {-40.0, -1.5, -0.02, -3e-4, -1e-9, -1e-300, -0.0, 0.0, 1e-300, 1e-9, 0.02, 40.0})
+    for (double r2 : {0.0, 1e-4, 0.0016, 0.009216})
+      for (double rho_j : {1000.0, 1850.0, 2650.0}) {
+        const double expected = early_return(u_dot_x, r2, rho_j);
+        const double pi = spsph::artificial_viscosity(u_dot_x, r2, h, c, rho_i, rho_j, alpha, beta);
+        EXPECT_EQ(pi, expected) << "u.x " << u_dot_x << ", r^2 " << r2;
+        EXPECT_EQ(std::signbit(pi), std::signbit(expected)) << "u.x " << u_dot_x << ", r^2 " << r2;
+      }
+}
+
 TEST(ArtificialViscosity, OnlyActsOnApproachingPairsAndDissipates) {
   // Pi_ij >= 0 for approaching pairs, 0 when separating (Eq. (4.71)).
   EXPECT_GT(spsph::artificial_viscosity(-1.0, 0.01, 0.1, 100, 2000, 2000, 1, 1), 0.0);

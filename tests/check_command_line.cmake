@@ -64,7 +64,10 @@ elseif(MODE STREQUAL "threads")
   spsph_expect(2 ARGS info --kokkos-threads=abc ERR_HAS "--kokkos-threads")
   spsph_expect(2 ARGS --threads 2 info ENV KOKKOS_NUM_THREADS=1 ERR_HAS "KOKKOS_NUM_THREADS=1")
 elseif(MODE STREQUAL "wait_policy")
-  spsph_expect(0 ARGS info ENV --unset=OMP_WAIT_POLICY OUT_HAS "passive waiting (spsph default)")
+  spsph_expect(0 ARGS info ENV --unset=OMP_WAIT_POLICY --unset=GOMP_SPINCOUNT
+               OUT_HAS "passive waiting after 300 spins (spsph default)")
+  spsph_expect(0 ARGS info --json ENV --unset=OMP_WAIT_POLICY GOMP_SPINCOUNT=0
+               OUT_HAS "\"wait_policy\": \"passive\"" "\"spin_count\": \"0\"")
   spsph_expect(0 ARGS info --json ENV OMP_WAIT_POLICY=active
                OUT_HAS "\"wait_policy\": \"active\"" "\"wait_policy_source\": \"OMP_WAIT_POLICY\"")
 else()

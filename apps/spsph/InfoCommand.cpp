@@ -32,6 +32,7 @@ int run_info(const InfoOptions& options, std::ostream& out) {
                                         {"threads", parallel.threads},
                                         {"wait_policy", parallel.wait_policy},
                                         {"wait_policy_source", parallel.wait_policy_source},
+                                        {"spin_count", parallel.spin_count},
                                         {"eigen_version", info.eigen_version},
                                         {"hdf5_version", info.hdf5_version}};
     out << doc.dump(2) << "\n";

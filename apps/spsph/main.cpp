@@ -14,7 +14,7 @@
 //
 // CASE is a case file (TOML, docs/case-format.md) or the name of a bundled case. Exit codes: 0 ok,
 // 1 run-time failure, 2 bad input, 3 the run diverged, 130/143 stopped by SIGINT/SIGTERM. OpenMP
-// threads wait passively unless OMP_WAIT_POLICY is set.
+// threads wait passively after a short spin unless OMP_WAIT_POLICY is set (ParallelSettings.hpp).
 
 #include "BundledCases.hpp"
 #include "CaseCommands.hpp"

@@ -22,7 +22,9 @@ constexpr std::size_t deterministic_sum_block = 1024;
 template <class ExecSpace, class Term>
 double deterministic_sum(const ExecSpace& exec, const char* label, std::size_t n, const Term& term) {
   const std::size_t blocks = (n + deterministic_sum_block - 1) / deterministic_sum_block;
-  Kokkos::View<double*, typename ExecSpace::memory_space> partial(std::string(label), blocks);
+  // Every block is written below: no zero-filling pass (a kernel of its own, per call and step).
+  Kokkos::View<double*, typename ExecSpace::memory_space> partial(
+      Kokkos::view_alloc(std::string(label), Kokkos::WithoutInitializing), blocks);
   Kokkos::parallel_for(
       label, Kokkos::RangePolicy<ExecSpace>(exec, 0, blocks), KOKKOS_LAMBDA(const std::size_t b) {
         const std::size_t end = (b + 1) * deterministic_sum_block < n ? (b + 1) * deterministic_sum_block : n;

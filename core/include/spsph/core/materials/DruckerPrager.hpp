@@ -63,18 +63,24 @@ struct DruckerPrager {
   /// + k_c): rounding after the stress return leaves |f| at that level, and such a stress must still
   /// flow plastically rather than drift off the surface elastically.
   Real surface_tolerance = 1e-8;
-  /// tan(phi) and sin(psi) memoised by prepare() together with the angles they came from: the
-  /// stage loops would call tan per node and stage (6 % of a Standard SPH collapse step). An angle
-  /// changed after prepare() no longer matches and is evaluated afresh, so the memo cannot go stale.
+  /// tan(phi), sin(psi) and the cone's alpha_phi, k_c memoised by prepare() together with the
+  /// angle and cohesion they came from: the stage loops would call tan per node and stage (6 % of a
+  /// Standard SPH collapse step), and a square root and two divisions for the cone three times per
+  /// node and stage (the stress rate, tension cracking, scaling back). A value changed after
+  /// prepare() no longer matches and is evaluated afresh, so the memo cannot go stale.
   Real prepared_friction_angle = std::numeric_limits<Real>::quiet_NaN(), prepared_tan_phi = 0;
   Real prepared_dilatancy_angle = std::numeric_limits<Real>::quiet_NaN(), prepared_sin_psi = 0;
+  Real prepared_cohesion = std::numeric_limits<Real>::quiet_NaN(), prepared_alpha_phi = 0, prepared_k_c = 0;
 
-  /// Host: memoise tan(phi) and sin(psi) (the solver calls this once after set-up).
+  /// Host: memoise tan(phi), sin(psi) and the cone (the solver calls this once after set-up).
   void prepare() {
     prepared_friction_angle = friction_angle;
     prepared_tan_phi = material_detail::tan(friction_angle);
     prepared_dilatancy_angle = dilatancy_angle;
     prepared_sin_psi = material_detail::sin(dilatancy_angle);
+    const Cone c = evaluate_cone();
+    prepared_cohesion = cohesion;
+    prepared_alpha_phi = c.alpha_phi, prepared_k_c = c.k_c;
   }
   KOKKOS_INLINE_FUNCTION Real tan_phi() const {
     return friction_angle == prepared_friction_angle ? prepared_tan_phi : material_detail::tan(friction_angle);
@@ -112,6 +118,11 @@ struct DruckerPrager {
     Real alpha_phi, k_c;
   };
   KOKKOS_INLINE_FUNCTION Cone cone() const {
+    if (friction_angle == prepared_friction_angle && cohesion == prepared_cohesion)
+      return {prepared_alpha_phi, prepared_k_c};
+    return evaluate_cone();
+  }
+  KOKKOS_INLINE_FUNCTION Cone evaluate_cone() const {
     const Real t = tan_phi();
     const Real root = math::sqrt(9 + 12 * t * t);
     return {t / root, 3 * cohesion / root};
