@@ -122,9 +122,9 @@ TEST(ArtificialViscosity, MatchesEquations471To473) {
 }
 
 TEST(ArtificialViscosity, BranchFreeFormIsBitwiseTheEarlyReturn) {
-  // artificial_viscosity has no branch on the sign of u.x (bench/README, "The viscosity's
-  // branch"). It must give bitwise what the printed form with an early return gives: the same
-  // value for approaching pairs, and +0 (not -0) for receding ones, u.x = -0 and u.x = 0.
+  // artificial_viscosity has no branch on the sign of u.x, only on u.x = 0 (bench/README, "The
+  // viscosity's branch"). It must give bitwise what the printed form with an early return gives:
+  // the same value for approaching pairs, and +0 (not -0) for receding ones, u.x = -0 and u.x = 0.
   const double h = 0.048, c = 600, alpha = 0.1, beta = 0.1, rho_i = 1850;
   const auto early_return = [&](double u_dot_x, double r2, double rho_j) {
     if (u_dot_x >= 0) return 0.0;

@@ -71,7 +71,6 @@ std::string parallel_description() {
   d += ", " + s.wait_policy + " waiting";
   if (!s.spin_count.empty()) d += " after " + s.spin_count + " spins";
   return d + " (" + s.wait_policy_source + ")";
-  return d;
 }
 
 }  // namespace spsph

@@ -51,14 +51,17 @@ KOKKOS_INLINE_FUNCTION void load_stress_matrix(const StressView& stress, int i, 
 }
 
 /// Artificial viscous pressure Pi_ij of Eqs. (4.71)-(4.73) for one material (equal h, c): non-zero
-/// only for approaching particles, u_ij . x_ij < 0. Written without a branch on that sign: the
-/// sign varies from pair to pair, and the mispredicted branch cost more than the two divisions it
-/// saved on receding pairs (bench/README, "The viscosity's branch"). 0.5 (v - |v|) is v exactly
-/// for v < 0 (v + v and the halving are exact) and +0 for v >= 0, where Pi is then +0 as the
-/// early return gave, so the values are bitwise those of the branch (but for u_ij . x_ij = +inf,
-/// a diverged state, which now gives NaN instead of 0).
+/// only for approaching particles, u_ij . x_ij < 0. Without a branch on that sign: in a flowing
+/// body it varies from pair to pair, and the mispredicted branch cost more than the two divisions
+/// it saved on receding pairs (bench/README, "The viscosity's branch"). 0.5 (v - |v|) is v exactly
+/// for v < 0 (v + v and the halving are exact) and +0 for v > 0, where Pi is then +0 as the early
+/// return gave, so the values are bitwise those of the branch (but for u_ij . x_ij = +inf, a
+/// diverged state, which now gives NaN instead of 0). Pairs with u_ij . x_ij = 0 exactly (a body
+/// at rest, or moving rigidly: colliding rings in free flight) still skip the divisions: that
+/// branch goes the same way for whole regions, so it is predicted.
 KOKKOS_INLINE_FUNCTION Real artificial_viscosity(Real u_dot_x, Real r2, Real h, Real c, Real rho_i, Real rho_j,
                                                  Real alpha, Real beta) {
+  if (u_dot_x == 0) return 0;
   const Real approach = Real(0.5) * (u_dot_x - math::abs(u_dot_x));  // min(u_ij . x_ij, 0)
   const Real phi = h * approach / (r2 + Real(0.01) * h * h);
   return (-alpha * c * phi + beta * phi * phi) / (Real(0.5) * (rho_i + rho_j));
