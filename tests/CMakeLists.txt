@@ -168,6 +168,10 @@ set_tests_properties(app.plot_run_draws_pngs PROPERTIES LABELS app SKIP_RETURN_C
 # tools/shear_bands.py (the validation report's band fit) recovers known bands of synthetic fields.
 add_test(NAME tools.shear_band_fit COMMAND ${spsph_python3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_shear_bands.py)
 set_tests_properties(tools.shear_band_fit PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 60)
+# tools/mutant_set.py (the mutants of tools/mutants.py) still applies to the code: each mutant's
+# text occurs once in its file. Checks the texts only; the mutants themselves take hours to run.
+add_test(NAME tools.mutant_set_applies COMMAND ${spsph_python3} ${PROJECT_SOURCE_DIR}/tools/mutants.py --verify)
+set_tests_properties(tools.mutant_set_applies PROPERTIES LABELS unit TIMEOUT 60)
 add_test(NAME app.render_missing_file_fails COMMAND spsph render ${CMAKE_CURRENT_BINARY_DIR}/no_such.h5)
 set_tests_properties(app.render_missing_file_fails PROPERTIES PASS_REGULAR_EXPRESSION "no such file" LABELS app)
 
