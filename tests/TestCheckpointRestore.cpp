@@ -17,6 +17,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <string>
 #include <vector>
@@ -171,11 +172,26 @@ std::vector<double> state_of(Solver& s) {
     if (f.size() == 0) continue;
     for (const auto& v : {host_values(f.position), host_values(f.velocity), host_values(f.stress)})
       all.insert(all.end(), v.begin(), v.end());
-    if (f.density.extent(0) == 0) continue;
-    const auto rho = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), f.density);
-    for (std::size_t i = 0; i < rho.extent(0); ++i) all.push_back(rho(i));
+    for (const auto& scalar : {f.plastic_strain, f.density}) {
+      if (scalar.extent(0) == 0) continue;
+      const auto values = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), scalar);
+      for (std::size_t i = 0; i < values.extent(0); ++i) all.push_back(values(i));
+    }
   }
   return all;
+}
+
+/// The largest accumulated plastic strain of the phase's stress carriers (nodes or stress-points).
+template <class Solver>
+double largest_plastic_strain(Solver& s) {
+  auto& phase = s.phase_output(0);
+  double largest = 0;
+  for (const auto& f : {phase.node_fields(), phase.stress_point_fields()}) {
+    if (f.plastic_strain.extent(0) == 0) continue;
+    const auto eps_p = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), f.plastic_strain);
+    for (std::size_t i = 0; i < eps_p.extent(0); ++i) largest = std::max(largest, double(eps_p(i)));
+  }
+  return largest;
 }
 
 template <class Backend>
@@ -194,6 +210,9 @@ void expect_restart_is_exact(const MakeSolver& make, const char* what) {
   first.archive_state(archive);
   const long builds_at_checkpoint = first.neighbour_list_builds();
   EXPECT_GT(archive.size(), 8u);
+  // The plastic strain is part of the compared state: it must have grown, or its restore is untested
+  // (perfectly plastic Drucker-Prager: no rate depends on it, so only the comparison can see it).
+  EXPECT_GT(largest_plastic_strain(first), 0.0) << what << ": no plastic flow before the checkpoint";
 
   auto resumed = make();  // set up afresh: t = 0, lists of the initial positions
   archive.start_restoring();

@@ -1,4 +1,7 @@
-// Run-out metrics of core/FlowMetrics.hpp on synthetic particle sets with known answers.
+// Run-out metrics of core/FlowMetrics.hpp on synthetic particle sets with known answers, and the
+// run-out a run reports (solver's FlowTracker) at the start of a collapse.
+
+#include "BundledCaseRun.hpp"
 
 #include <spsph/core/FlowMetrics.hpp>
 
@@ -77,6 +80,18 @@ TEST(FlowMetrics, ClumpedNodesArePairsCloserThanHalfDx) {
   EXPECT_EQ(spsph::count_clumped_nodes(xy, 0.5 * dx), 0);
   xy[2 * 55] = xy[2 * 56] - 0.3 * dx, xy[2 * 55 + 1] = xy[2 * 56 + 1];  // node 55 joins node 56
   EXPECT_EQ(spsph::count_clumped_nodes(xy, 0.5 * dx), 2);
+}
+
+// summary.json's "runout" is the front's advance from where it started (thesis Section 5.5: the
+// run-out of the collapsing block), not its position: 0.02 s into the coarse cohesive collapse the
+// 4 m block's front has moved about g t^2 / 2 = 2 mm. A short run of the bundled case, 200 steps.
+TEST(FlowMetrics, RunoutIsTheFrontsAdvanceFromItsStart) {
+  const auto run = spsph::test::run_bundled("collapse_cohesive_coarse", {"time.end_time=0.02"}, "runout_start");
+  const double front = spsph::test::metric(run.result.summary, "front_x");
+  const double runout = spsph::test::metric(run.result.summary, "runout");
+  EXPECT_NEAR(front, 4.0, 0.1);  // the block's right-hand face
+  EXPECT_GE(runout, 0.0);
+  EXPECT_LT(runout, 0.01);
 }
 
 }  // namespace

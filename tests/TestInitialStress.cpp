@@ -45,6 +45,8 @@ TEST(InitialStress, GeostaticStartIsTheStateAtT0) {
       "geostatic_t0");
   EXPECT_NEAR(run.probes["syy_mid"].front(), -rho_g * 1.05, 1e-9 * rho_g);
   EXPECT_NEAR(run.probes["sxx_mid"].front(), -k0_elastic * rho_g * 1.05, 1e-9 * rho_g);
+  // Plane strain: the out-of-plane normal is horizontal too, sigma_zz = K0 sigma_v
+  EXPECT_NEAR(run.probes["szz_mid"].front(), -k0_elastic * rho_g * 1.05, 1e-9 * rho_g);
 }
 
 TEST(InitialStress, JakysK0IsTheDefaultForDruckerPrager) {
@@ -70,6 +72,8 @@ TEST(InitialStress, ConfinedColumnStaysStillFromTheGeostaticState) {
     const double syy = still.probes["syy_mid"].back(), sxx = still.probes["sxx_mid"].back();
     EXPECT_NEAR(syy, -rho_g * 1.0, 1e-4 * rho_g);
     EXPECT_NEAR(sxx / syy, k0_elastic, 1e-4 * k0_elastic);
+    // sigma_zz = nu (sigma_xx + sigma_yy) = K0 sigma_yy in uniaxial plane strain: the start holds it
+    EXPECT_NEAR(still.probes["szz_mid"].back() / syy, k0_elastic, 1e-4 * k0_elastic);
   }
 }
 

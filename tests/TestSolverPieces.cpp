@@ -264,3 +264,20 @@ TEST(NodeConstraints, FixedVelocityEndsAtItsTime) {
     EXPECT_EQ(sh(0, spsph::StressLayout<2>::xy), 3.0);
   }
 }
+
+// The gravity ramp of [gravity] ramp_time (stage_momentum_parameters): g t / T up to T, then g,
+// for each stage's time; no ramp: g from t = 0.
+TEST(GravityRamp, RisesLinearlyToGravityAndStaysThere) {
+  spsph::SphSettings<2> settings;
+  settings.gravity = {0.0, -9.81};
+  settings.gravity_ramp_time = 0.5;
+  const auto g_at = [&](Real t) { return spsph::stage_momentum_parameters<2>(settings, 100.0, t).body_force; };
+  EXPECT_EQ(g_at(0.0)[1], 0.0);
+  EXPECT_DOUBLE_EQ(g_at(0.125)[1], -9.81 / 4);
+  EXPECT_DOUBLE_EQ(g_at(0.25)[1], -9.81 / 2);
+  EXPECT_DOUBLE_EQ(g_at(0.5)[1], -9.81);
+  EXPECT_DOUBLE_EQ(g_at(2.0)[1], -9.81);  // not beyond g after the ramp
+  EXPECT_EQ(g_at(2.0)[0], 0.0);
+  settings.gravity_ramp_time = 0;
+  EXPECT_DOUBLE_EQ(g_at(0.0)[1], -9.81);
+}

@@ -143,6 +143,38 @@ TEST(WallGeometry, DummyVelocityMirrorFollowsEq463) {
   EXPECT_NEAR(spsph::dummy_velocity_factor(0.5, 0.3, 10.0) * 0.5, -0.3, 1e-15);
 }
 
+// sigma_B of a dummy (DummyWallPairs::dummy_stress, Eq. (4.64)): sigma_A on a no-slip wall; on a
+// free-slip wall its mirror image across the wall, which keeps the normal traction n.sigma.n and the
+// tangential normal stress t.sigma.t and flips the shear t.sigma.n, so the pair has no shear traction.
+TEST(WallGeometry, FreeSlipDummyStressIsTheMirrorImageOfTheParticleStress) {
+  using HS = Kokkos::HostSpace;
+  spsph::DummyWallPairs<2, HS> walls;
+  walls.dummy_normal = spsph::VectorField<2, HS>("n", 2);
+  walls.dummy_slip = spsph::ScalarField<HS>("slip", 2);
+  const Real n[2] = {0.6, 0.8}, t[2] = {-0.8, 0.6};  // an oblique wall
+  for (int b = 0; b < 2; ++b)
+    for (int d = 0; d < 2; ++d) walls.dummy_normal(b, d) = n[d];
+  walls.dummy_slip(0) = 0;  // no-slip
+  walls.dummy_slip(1) = 1;  // free slip
+  const Real si[2][2] = {{-3.0, 1.5}, {1.5, -7.0}};
+  const auto project = [](const Real(&s)[2][2], const Real* a, const Real* c) {
+    Real v = 0;
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j) v += a[i] * s[i][j] * c[j];
+    return v;
+  };
+  Real sb[2][2];
+  walls.dummy_stress(0, si, sb);
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j) EXPECT_EQ(sb[i][j], si[i][j]);
+  walls.dummy_stress(1, si, sb);
+  EXPECT_NEAR(project(sb, n, n), project(si, n, n), 1e-14);
+  EXPECT_NEAR(project(sb, t, t), project(si, t, t), 1e-14);
+  EXPECT_NEAR(project(sb, t, n), -project(si, t, n), 1e-14);
+  EXPECT_GT(std::abs(project(si, t, n)), 1.0);  // the shear is there to be flipped
+  EXPECT_NEAR(sb[0][1], sb[1][0], 1e-14);
+}
+
 TEST(RepulsiveWallForce, ShapeIsContinuousAndVanishesBeyondReach) {
   // f(gamma), Eq. (4.69): 2/3 up to 2/3, then 2g - 1.5g^2 (= 2/3 at 2/3, 1/2 at 1), 0.5 (2 - g)^2.
   EXPECT_DOUBLE_EQ(spsph::repulsive_force_shape(0.3), 2.0 / 3);

@@ -3,10 +3,11 @@
 //
 // The raw difference-form gradient g_c = sum_j V_j (f_j - f_i) dW_ij/dx_c approximates
 // sum_a (df/dx_a) A_ac with A_ac = sum_j V_j (x_j - x_i)_a dW_ij/dx_c (Eq. (4.81)), so
-// grad f = A^-T g, i.e. (grad f)_b = sum_c g_c (A^-1)_cb. The thesis prints (4.79)-(4.80) as A^-1 g,
-// which is the same only for a symmetric A (a regular lattice); we use the transpose that makes a
-// linear field's gradient exact for any particle arrangement. The kernel stores M = A^-1 per target;
-// corrected kernel gradients are dW~_b = sum_c dW_c M_cb.
+// grad f = A^-T g, i.e. (grad f)_b = sum_c g_c (A^-1)_cb. The thesis prints (4.79)-(4.80) as A^-1 g.
+// With a radial kernel, dW_ij = x_ij W'(r) / r, A_ac = -sum_j V_j x_a x_c W' / r is symmetric for any
+// particle arrangement, so the two are the same here (a mutant that transposes M changes nothing);
+// the transposed form is the one that stays exact for a linear field should the gradient not be
+// radial. The kernel stores M = A^-1 per target; corrected kernel gradients are dW~_b = sum_c dW_c M_cb.
 
 #include <spsph/core/SmallMatrix.hpp>
 #include <spsph/core/Types.hpp>
