@@ -72,6 +72,29 @@ TEST(Drag, LawsScaleLinearlyOrQuadraticallyWithTheSlipVelocity) {
   EXPECT_EQ(r[1], 0.0);
 }
 
+// add_drag on each phase (Eqs. (8.51)-(8.54)): water flowing past soil at rest drags the soil along
+// (+R / rho^(s)) and is slowed by it (-R / rho^(w)), each phase with the other's velocity at its nodes.
+TEST(Drag, PullsTheSoilWithTheWaterAndSlowsTheWater) {
+  using HS = Kokkos::HostSpace;
+  const auto d = debris_drag(spsph::DragLaw::Linear);
+  const Real phi_s = 0.6, u_w[2] = {0.02, -0.01};
+  spsph::VectorField<2, HS> soil_u("u_s", 1), water_u("u_w", 1), soil_acc("a_s", 1), water_acc("a_w", 1);
+  spsph::ScalarField<HS> fraction("phi_s", 1), soil_rho("rho_s", 1), water_rho("rho_w", 1);
+  fraction(0) = phi_s;
+  soil_rho(0) = phi_s * d.grain_density;
+  water_rho(0) = (1 - phi_s) * d.water_density;
+  for (int c = 0; c < 2; ++c) water_u(0, c) = u_w[c];  // soil at rest
+  spsph::add_drag(Kokkos::DefaultHostExecutionSpace(), d, true, soil_u, water_u, fraction, soil_rho, soil_acc);
+  spsph::add_drag(Kokkos::DefaultHostExecutionSpace(), d, false, water_u, soil_u, fraction, water_rho, water_acc);
+  const Real c_d = d.coefficient(phi_s);
+  for (int c = 0; c < 2; ++c) {
+    EXPECT_NEAR(soil_acc(0, c), c_d * u_w[c] / soil_rho(0), 1e-12 * c_d) << c;
+    EXPECT_NEAR(water_acc(0, c), -c_d * u_w[c] / water_rho(0), 1e-12 * c_d) << c;
+    EXPECT_GT(soil_acc(0, c) * u_w[c], 0.0);   // with the water
+    EXPECT_LT(water_acc(0, c) * u_w[c], 0.0);  // against its own motion
+  }
+}
+
 template <class B>
 class PorePressureTest : public ::testing::Test {
  protected:
