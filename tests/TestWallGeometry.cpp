@@ -5,6 +5,7 @@
 #include <spsph/kernels/DummyWallTerms.hpp>
 #include <spsph/kernels/NeighbourList.hpp>
 #include <spsph/kernels/RepulsiveWallForce.hpp>
+#include <spsph/solver/DummyWalls.hpp>
 
 #include <gtest/gtest.h>
 
@@ -210,6 +211,27 @@ TEST(RepulsiveWallForce, BoundaryParticlesAreHalfDxApartAndPushNodesAway) {
   const auto ha = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), acc);
   EXPECT_GT(ha(0, 1), 0) << "the floor must push the node up";
   EXPECT_LT(std::abs(ha(0, 0)), 0.1 * ha(0, 1)) << "mostly normal to the floor";
+}
+
+// The walls of a run with wall.repulsive_force (DummyWalls::enable_repulsive_force) put their
+// boundary particles dx/2 apart (Section 4.4): each one's nearest neighbour is dx/2 away.
+TEST(RepulsiveWallForce, TheSolversWallsPlaceTheirBoundaryParticlesHalfDxApart) {
+  const Real dx = 0.1;
+  using Exec = spsph::DefaultExecSpace;
+  using MS = Exec::memory_space;
+  const auto walls = wall_and_floor();
+  spsph::DummyWalls<2, MS> solver_walls(Exec(), walls, spsph::make_dummy_nodes(walls, dx, 3, {dx / 2, dx / 2}, 1850.0),
+                                        1.5, 0.3);
+  solver_walls.enable_repulsive_force(Exec(), walls, 600.0, dx, 1.2 * dx);
+  ASSERT_TRUE(solver_walls.repulsive_force());
+  const auto p = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), solver_walls.boundary_particles());
+  EXPECT_EQ(p.extent(0), 50u + 120u + 1u);  // 2.5 m + 6 m of wall, the corner once
+  for (std::size_t k = 0; k < p.extent(0); ++k) {
+    double nearest = 1e9;
+    for (std::size_t l = 0; l < p.extent(0); ++l)
+      if (l != k) nearest = std::min(nearest, std::hypot(p(k, 0) - p(l, 0), p(k, 1) - p(l, 1)));
+    ASSERT_NEAR(nearest, dx / 2, 1e-12) << "boundary particle " << k;
+  }
 }
 
 }  // namespace

@@ -140,6 +140,14 @@ def parse_test_log(path):
     return total, failed
 
 
+def machine():
+    model = "unknown CPU"
+    if os.path.isfile("/proc/cpuinfo"):
+        found = re.search(r"^model name\s*:\s*(.+)$", open("/proc/cpuinfo").read(), re.M)
+        model = found.group(1).strip() if found else model
+    return "%s, %d cores, %s" % (model, os.cpu_count() or 0, platform.platform(terse=True))
+
+
 def kokkos_root():
     if os.environ.get("Kokkos_ROOT"):
         return os.environ["Kokkos_ROOT"]
@@ -217,7 +225,7 @@ def write_report(doc, results, meta):
                 survivors.append(m["id"])
             else:
                 verdict, tests = r["verdict"], r.get("detail", "")
-        key = verdict.split(" by ")[0].strip("*")
+        key = verdict.split(" by ")[0].replace("*", "")  # killed, survived (known equivalent), not run, ...
         counts[key] = counts.get(key, 0) + 1
         rows.append("| `%s` | %s | `%s` | %s | %s | %s | %s |" % (m["id"], m["breaks"], m["file"], verdict, commit, secs,
                                                               tests))
@@ -294,11 +302,12 @@ def main():
         # commit, and the report says which rows are of the current code (rerun the rest with --only).
         if state.get("labels") != args.labels:
             state = {"labels": args.labels, "results": {}}
-        state.update(code=ws.code_hash, commit=commit, dirty=dirty)
+        state.update(code=ws.code_hash, commit=commit, dirty=dirty, date=datetime.date.today().isoformat())
     elif not state.get("results"):
         fail("--report: no results in %s (run some mutants first)" % results_path)
-    meta = {"date": datetime.date.today().isoformat(), "commit": state["commit"], "dirty": state["dirty"],
-            "labels": state["labels"], "machine": "%s, %d cores" % (platform.platform(terse=True), os.cpu_count() or 0)}
+    last_date = state.get("date") or max((r.get("date", "?") for r in state["results"].values()), default="?")
+    meta = {"date": last_date, "commit": state["commit"], "dirty": state["dirty"],
+            "labels": state["labels"], "machine": machine()}
 
     if not args.report:
         t0 = time.time()
