@@ -25,6 +25,7 @@ survives; 2 on a usage or set-up error.
 
 import argparse
 import datetime
+import fcntl
 import hashlib
 import json
 import os
@@ -291,6 +292,12 @@ def main():
         chosen = [m for m in MUTANTS if m["id"] in ids]
 
     ws = Workspace(os.path.abspath(args.work), args.jobs, args.labels, args.test_timeout)
+    # One invocation per copy at a time: two would apply their mutants to the same files.
+    lock = open(os.path.join(ws.work, "lock"), "w")
+    try:
+        fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except OSError:
+        fail("another tools/mutants.py is using %s (its lock file is held)" % ws.work)
     results_path = os.path.join(ws.work, "results.json")
     state = json.load(open(results_path)) if os.path.isfile(results_path) else {}
     commit = git("rev-parse", "--short", "HEAD").strip()
