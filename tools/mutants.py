@@ -292,10 +292,11 @@ def main():
         chosen = [m for m in MUTANTS if m["id"] in ids]
 
     ws = Workspace(os.path.abspath(args.work), args.jobs, args.labels, args.test_timeout)
-    # One invocation per copy at a time: two would apply their mutants to the same files.
+    # One run per copy at a time: two would apply their mutants to the same files (--report only reads).
     lock = open(os.path.join(ws.work, "lock"), "w")
     try:
-        fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        if not args.report:
+            fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
     except OSError:
         fail("another tools/mutants.py is using %s (its lock file is held)" % ws.work)
     results_path = os.path.join(ws.work, "results.json")
