@@ -111,13 +111,10 @@ def sync_copy(src):
     return changed, code.hexdigest()[:16]
 
 
-def run_logged(cmd, log_path, env=None, timeout=None):
+def run_logged(cmd, log_path, env=None):
+    """Runs cmd with its output in log_path; its exit status (ctest bounds each test's time itself)."""
     with open(log_path, "w") as log:
-        try:
-            p = subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT, env=env, timeout=timeout)
-            return p.returncode
-        except subprocess.TimeoutExpired:
-            return 124
+        return subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT, env=env).returncode
 
 
 def tail(path, n=12):
