@@ -90,6 +90,9 @@ TEST(CohesiveCollapse, StressParticleVelocityVectorDoesNotFractureAndStops) {
   // Thesis (Sections 5.5.1, 6.4.2): the material stops at about 1.4 s.
   EXPECT_NEAR(metric(s, "stop_time"), 1.4, STOP_TOL);
   EXPECT_NEAR(metric(s, "runout"), REGRESSION_RUNOUT_COHESIVE_SP, REGRESSION_RUNOUT_COHESIVE_SP_TOL);
+  // The front advances about 0.5 m and the skin allows a move of 0.1 x 2h / 2 = 9.6 mm between
+  // builds (dx = 0.08 m, h = 1.2 dx): summary.json must count many builds, not only the set-up's.
+  EXPECT_GT(metric(s, "neighbour_list_builds"), 50);
 }
 
 // ---- non-cohesive soil (c = 0) ------------------------------------------------------------------

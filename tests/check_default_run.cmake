@@ -1,5 +1,6 @@
 # `spsph run` with no case runs the built-in default case; its output directory holds output.h5
 # (checked with h5ls), output.xmf, probes.csv and summary.json, and no .partial file.
+# summary.json counts one neighbour-list build (fixed positions).
 file(REMOVE_RECURSE ${OUT})
 execute_process(COMMAND ${CMAKE_COMMAND} -E env OMP_PROC_BIND=false ${SPSPH} run --out ${OUT} --quiet
                 RESULT_VARIABLE rc ERROR_VARIABLE err)
@@ -32,6 +33,11 @@ foreach(key case backend threads n_nodes n_stress_points steps final_time wall_s
     message(FATAL_ERROR "summary.json lacks ${key}")
   endif()
 endforeach()
+# The default bar keeps its positions: its lists are built once, at set-up.
+string(REGEX MATCH "\"neighbour_list_builds\": ([0-9.e+]+)" found "${summary}")
+if(NOT CMAKE_MATCH_1 MATCHES "^1(\\.0)?$")
+  message(FATAL_ERROR "summary.json: expected neighbour_list_builds 1 (positions fixed), found '${found}'")
+endif()
 file(READ ${OUT}/output.xmf xmf)
 string(FIND "${xmf}" "output.h5:/frames/000000/nodes/stress" at)
 if(at EQUAL -1)

@@ -88,6 +88,10 @@ io::RunSummary run_summary(const io::CaseConfig& config, Simulation<Dim, MS>& si
                            {"spsph_version", build_info().spsph_version}};
   // Generic metrics; case-specific ones come from the probes (probe.<name>.final/min/max).
   add_end_state_metrics<Dim>(config, simulation, summary);
+  long builds = 0;  // every phase's: a run's list-build cost beside its wall time (Verlet skin)
+  for (std::size_t p = 0; p < simulation.phase_count(); ++p)
+    builds += simulation.phase_output(p).neighbour_list_builds();
+  summary.metrics.push_back({"neighbour_list_builds", static_cast<double>(builds)});
   return summary;
 }
 

@@ -42,6 +42,10 @@ class PhaseOutput {
   /// The numerical sound speed c of the phase's material [m/s] (Eq. (4.117)); the weakly
   /// compressible model assumes particle speeds well below it.
   virtual Real sound_speed() const = 0;
+  /// How often the phase's neighbour lists were built: once at set-up, then whenever particles
+  /// moved further than the Verlet skin allows (with positions fixed, never again). Reported in
+  /// summary.json, so that a run's list-build cost can be read beside its wall time.
+  virtual long neighbour_list_builds() const = 0;
 };
 
 }  // namespace spsph

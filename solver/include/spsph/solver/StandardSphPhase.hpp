@@ -190,7 +190,7 @@ class StandardSphPhase : public PhaseOutput<Dim, typename ExecSpace::memory_spac
   const Vector& displacement() const { return displacement_; }
   const NeighbourList<memory_space>& neighbours() const { return list_; }
   /// How often the neighbour list was rebuilt (once at construction, then when the skin ran out).
-  long neighbour_list_builds() const { return list_builds_; }
+  long neighbour_list_builds() const override { return list_builds_; }
   const StandardSphSettings<Dim>& settings() const { return settings_; }
   /// Particle shifting: nodes found on the free surface at the last step.
   long free_surface_nodes() const { return surface_nodes_; }

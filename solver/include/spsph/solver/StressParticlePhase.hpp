@@ -254,7 +254,7 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
   const NeighbourList<memory_space>& node_to_stress_points() const { return node_to_points_; }
   const NeighbourList<memory_space>& stress_point_to_nodes() const { return point_to_nodes_; }
   /// How often the neighbour lists were rebuilt (once at construction, then when a skin ran out).
-  long neighbour_list_builds() const { return list_builds_; }
+  long neighbour_list_builds() const override { return list_builds_; }
   /// Nodes with no stress-point neighbour at the last geometry refresh (held at zero velocity when
   /// settings.zero_isolated_node_velocity).
   int isolated_nodes() const { return isolated_nodes_; }

@@ -201,7 +201,7 @@ class WaterPhase : public PhaseOutput<Dim, typename ExecSpace::memory_space> {
   const Scalar& dummy_density() const { return dummy_density_state_; }
   const Vector& displacement() const { return displacement_; }
   const NeighbourList<memory_space>& neighbours() const { return list_; }
-  long neighbour_list_builds() const { return list_builds_; }
+  long neighbour_list_builds() const override { return list_builds_; }
   /// The RK4 velocity field (a coupling adds the drag to its rate).
   const rk4::Field<Vector>& velocity_field() const { return velocity_; }
   Real sound_speed() const override { return settings_.water.sound_speed; }
