@@ -9,7 +9,9 @@
 # (kernels/StandardSphSources.hpp) instead of m_j / rho_i^2 sigma_i + m_j / rho_j^2 sigma_j per pair,
 # and the artificial stress takes f^n by squaring in the same pass: the 10 Standard SPH runs moved by round-off
 # (collapse_cohesive after 1000 steps: stress 3.9e-16, velocity 3.8e-16 relative), the 22
-# Stress-Particle and water runs stayed bitwise. OMP_NUM_THREADS stays pinned.
+# Stress-Particle and water runs stayed bitwise. Re-recorded when summary.json gained the metric
+# "neighbour_list_builds" (the only line added; every other line bitwise as before, also with the
+# one-pass refresh of both transfer lists, TransposedPairs.hpp). OMP_NUM_THREADS stays pinned.
 #
 #   check_golden.sh SPSPH WORK_DIR [ID]            check all runs (or one)
 #   check_golden.sh --record SPSPH WORK_DIR [ID]   (re)write the digests: only for an intended change
