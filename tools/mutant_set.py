@@ -91,9 +91,9 @@ MUTANTS = [
     },
     {
         "id": 'shepard_normalisation',
-        "file": 'kernels/include/spsph/kernels/StressParticleStage.hpp',
-        "old": '        normalise_weights(list, phi, i, sum);',
-        "new": '        normalise_weights(list, phi, i, sum > 0 ? Real(1) : sum);',
+        "file": 'kernels/include/spsph/kernels/InterpolationWeights.hpp',
+        "old": '  const Real inv = sum > 0 ? 1 / sum : Real(0);',
+        "new": '  const Real inv = sum > 0 ? Real(1) : Real(0);',
         "breaks": 'Shepard/Average transfer weights left unnormalised (Eqs. (4.123)-(4.126))',
     },
     {

@@ -27,7 +27,10 @@
 #include <spsph/kernels/PairKernelCache.hpp>
 #include <spsph/kernels/ParticleViews.hpp>
 #include <spsph/kernels/StressRate.hpp>
+#include <spsph/kernels/TransposedPairs.hpp>
 #include <spsph/kernels/VelocityGradient.hpp>
+
+#include <stdexcept>
 
 namespace spsph {
 
@@ -126,6 +129,77 @@ void refresh_transfer_pairs(const ExecSpace& exec, InterpolationMethod method, c
           }
         }
         normalise_weights(list, phi, i, sum);
+      });
+}
+
+/// refresh_transfer_pairs of a list and of its transpose (`slots`: transpose_pair_slots of the
+/// two, TransposedPairs.hpp) at once, for Shepard and Average weights: one distance, W and grad W
+/// per pair instead of two. Pair k (target i, source j) of `list` also fills slot t = slots(k) of
+/// `transposed` (target j, source i) with the unnormalised weight of source i and grad W_ji =
+/// -grad W_ij; a second pass normalises the transposed rows. r_ji = r_ij exactly in floating point
+/// ((a - b)^2 = (b - a)^2), so W and grad W = (dW/dr / r) x_ji are bitwise those of two
+/// refresh_transfer_pairs calls, and so are both caches (TestStressParticleStage checks it).
+template <class ExecSpace, int Dim, class MemorySpace, class Kernel>
+void refresh_transfer_pairs_both_ways(
+    const ExecSpace& exec, InterpolationMethod method, const NeighbourList<MemorySpace>& list,
+    const NeighbourList<MemorySpace>& transposed, const IndexField<MemorySpace>& slots,
+    const VectorField<Dim, MemorySpace>& target_position, const nondeduced_t<ScalarField<MemorySpace>>& target_mass,
+    const nondeduced_t<ScalarField<MemorySpace>>& target_density,
+    const nondeduced_t<VectorField<Dim, MemorySpace>>& source_position,
+    const nondeduced_t<ScalarField<MemorySpace>>& source_mass,
+    const nondeduced_t<ScalarField<MemorySpace>>& source_density, const Kernel& kernel,
+    const nondeduced_t<TensorField<Dim, MemorySpace>>& target_cspm,
+    const nondeduced_t<TensorField<Dim, MemorySpace>>& source_cspm, InterpolationWeights<MemorySpace>& phi_out,
+    TransferPairCache<Dim, MemorySpace>& cache, InterpolationWeights<MemorySpace>& transposed_phi_out,
+    TransferPairCache<Dim, MemorySpace>& transposed_cache) {
+  if (method == InterpolationMethod::Mls)
+    throw std::invalid_argument("refresh_transfer_pairs_both_ways: MLS weights need their moment matrices per list");
+  const bool cspm = target_cspm.extent(0) != 0, transposed_cspm = source_cspm.extent(0) != 0;
+  reserve_weights(phi_out, list.num_pairs());
+  reserve_weights(transposed_phi_out, transposed.num_pairs());
+  cache.phi = phi_out;
+  transposed_cache.phi = transposed_phi_out;
+  detail::reserve_transfer_pair_cache(cache, list.num_pairs(), cspm);
+  detail::reserve_transfer_pair_cache(transposed_cache, transposed.num_pairs(), transposed_cspm);
+  const auto phi = phi_out, phi_t = transposed_phi_out;
+  const auto raw = cache.grad_w, corrected = cache.grad_w_cspm;
+  const auto raw_t = transposed_cache.grad_w, corrected_t = transposed_cache.grad_w_cspm;
+  const bool shepard = method == InterpolationMethod::Shepard;
+  Kokkos::parallel_for(
+      "spsph::refresh_transfer_pairs_both_ways", Kokkos::RangePolicy<ExecSpace>(exec, 0, list.num_targets()),
+      KOKKOS_LAMBDA(const int i) {
+        Real sum = 0;
+        const Real mass_i = target_mass(i), density_i = target_density(i);
+        for (int k = list.begin(i); k < list.end(i); ++k) {
+          const int j = list.neighbour(k), t = slots(k);
+          const auto pair = pair_geometry<Dim>(target_position, i, source_position, j);
+          const Real w = kernel.value(pair.r);
+          phi(k) = unnormalised_weight(shepard, source_mass(j), source_density(j), w);
+          phi_t(t) = unnormalised_weight(shepard, mass_i, density_i, w);
+          sum += phi(k);
+          // x_ji as the transposed list's refresh forms it (the same zeros' signs); the compiler
+          // evaluates the kernel's dW/dr / r of this r once for both gradients.
+          Vec<Dim> xji;
+          for (int d = 0; d < Dim; ++d) xji[d] = source_position(j, d) - target_position(i, d);
+          const auto dw = kernel.gradient(pair.xij, pair.r);
+          const auto dw_t = kernel.gradient(xji, pair.r);
+          const auto dwc = corrected_gradient<Dim>(dw, target_cspm, i);
+          const auto dwc_t = corrected_gradient<Dim>(dw_t, source_cspm, j);
+          for (int d = 0; d < Dim; ++d) {
+            raw(k, d) = dw[d];
+            raw_t(t, d) = dw_t[d];
+            if (cspm) corrected(k, d) = dwc[d];
+            if (transposed_cspm) corrected_t(t, d) = dwc_t[d];
+          }
+        }
+        normalise_weights(list, phi, i, sum);
+      });
+  Kokkos::parallel_for(
+      "spsph::normalise_transposed_weights", Kokkos::RangePolicy<ExecSpace>(exec, 0, transposed.num_targets()),
+      KOKKOS_LAMBDA(const int j) {
+        Real sum = 0;  // in row order, as refresh_transfer_pairs sums
+        for (int t = transposed.begin(j); t < transposed.end(j); ++t) sum += phi_t(t);
+        normalise_weights(transposed, phi_t, j, sum);
       });
 }
 

@@ -17,8 +17,9 @@
 //
 // Positions change once per step, after RK4 (or never: the small-displacement cases of Chapter 5).
 // Neighbour lists (with a Verlet skin), CSPM matrices, transfer weights and kernel gradients are
-// refreshed once per step (InterpolationWeights.hpp) and shared by the four stages, each of which is
-// two fused loops, one over the nodes and one over the stress-points (StressParticleStage.hpp).
+// refreshed once per step (InterpolationWeights.hpp; both transfer lists in one pass, as they hold
+// the same pairs, TransposedPairs.hpp) and shared by the four stages, each of which is two fused loops, one over the
+// nodes and one over the stress-points (StressParticleStage.hpp).
 //
 // Motion (Sections 4.9, 6.0): nodes by Eq. (4.113), x += dt (u^n + u^{n+1}) / 2, or XSPH (4.115);
 // stress-points either follow their node at a fixed offset (outside approach, algorithm (A) of
@@ -355,6 +356,10 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
       update_neighbour_list(exec_, node_to_nodes_, nodes_.position, node_grid, radius, SelfPairs::Include);
       skin_.record(exec_, nodes_.position, points_.position);
       ++list_builds_;
+      // The two transfer lists hold the same pairs: their per-step refresh can then be one pass.
+      transposed_lists_ = settings_.transfer != NodeStressPointTransfer::OwnerAverage &&
+                          settings_.interpolation != InterpolationMethod::Mls &&
+                          transpose_pair_slots(exec_, node_to_points_, point_to_nodes_, point_slot_of_node_pair_);
     }
     refresh_walls(rebuild);
     refresh_transfer_geometry();
@@ -387,6 +392,11 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
                                  node_cspm_, node_pairs_);
       update_transfer_pair_cache(exec_, point_to_nodes_, points_.position, nodes_.position, kernel_, point_phi_,
                                  point_cspm_, point_pairs_);
+    } else if (transposed_lists_) {  // weights and gradients of both lists in one pass
+      refresh_transfer_pairs_both_ways(exec_, settings_.interpolation, node_to_points_, point_to_nodes_,
+                                       point_slot_of_node_pair_, nodes_.position, nodes_.mass, nodes_.density,
+                                       points_.position, points_.mass, points_.density, kernel_, node_cspm_,
+                                       point_cspm_, node_phi_, node_pairs_, point_phi_, point_pairs_);
     } else {  // weights and gradients in one pass per list
       refresh_transfer_pairs(exec_, settings_.interpolation, node_to_points_, nodes_.position, points_.position,
                              points_.mass, points_.density, kernel_, node_cspm_, node_phi_, node_pairs_);
@@ -467,6 +477,8 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
   NodeConstraints<Dim, memory_space> constraints_;
   VerletSkin<Dim, memory_space> skin_;
   NeighbourList<memory_space> node_to_points_, point_to_nodes_, node_to_nodes_;
+  IndexField<memory_space> point_slot_of_node_pair_;       // transpose_pair_slots(node_to_points_, point_to_nodes_)
+  bool transposed_lists_ = false;                          // ... found every pair in both lists
   TensorField<Dim, memory_space> node_cspm_, point_cspm_;  // empty without CSPM
   InterpolationWeights<memory_space> node_phi_, point_phi_;
   TransferPairCache<Dim, memory_space> node_pairs_, point_pairs_;

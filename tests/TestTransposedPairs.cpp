@@ -1,0 +1,231 @@
+// The node -> stress-point and stress-point -> node lists hold the same pairs; TransposedPairs.hpp
+// maps one list's pairs to the other's slots, and refresh_transfer_pairs_both_ways fills both
+// transfer caches in one pass. Checked here against a brute-force search for the transposed entry
+// and against two separate refresh_transfer_pairs calls (bitwise, signs of zero included), on a
+// 10 x 10 lattice of nodes with two stress-points each at (+-dx/3, 0) (exact zeros in y_ij along
+// lattice rows) and on IIB stress-points with everything jittered, with lists built as a solver builds them (cell
+// grids, radius = support x 1.1, so that some pairs lie beyond the support with W = grad W = 0), Shepard and Average
+// weights, with and without CSPM on either list.
+
+#include "TestCommon.hpp"
+
+#include <spsph/core/Lattice.hpp>
+#include <spsph/core/SmoothingKernel.hpp>
+#include <spsph/core/StressPointLayout.hpp>
+#include <spsph/kernels/CellGrid.hpp>
+#include <spsph/kernels/CspmCorrection.hpp>
+#include <spsph/kernels/InterpolationWeights.hpp>
+#include <spsph/kernels/NeighbourList.hpp>
+#include <spsph/kernels/StressParticleStage.hpp>
+#include <spsph/kernels/TransposedPairs.hpp>
+
+#include <cstring>
+#include <vector>
+
+namespace {
+
+using spsph::Real;
+
+template <class B>
+class TransposedPairsTest : public ::testing::Test {
+ protected:
+  static constexpr int D = B::dim;
+  using MS = typename B::memory_space;
+  using Exec = typename B::exec_space;
+  using Kernel = spsph::CubicSplineKernel<D>;
+  static constexpr Real dx = 0.1;
+
+  struct Sets {
+    spsph::NodeSet<D, MS> nodes;
+    spsph::StressPointSet<D, MS> points;
+    spsph::NeighbourList<MS> node_to_points, point_to_nodes;
+  };
+
+  /// Nodes and IIB stress-points on a lattice, optionally jittered by up to 0.2 dx, with the two
+  /// transfer lists of `radius`.
+  static Sets make_sets(bool jitter, Real radius) {
+    spsph::LatticeBlock<D> block;
+    block.count = {10, 10};
+    block.spacing = dx;
+    block.density = 2000;
+    Sets s;
+    s.nodes = spsph::make_lattice_nodes<D, MS>(block);
+    s.points = spsph::make_outside_stress_points<D, MS>(s.nodes, dx, spsph::OutsideConfiguration::IIB);
+    if (!jitter) {
+      // Each stress-point level with its owner node (offsets (+-dx/3, 0) instead of IIB's
+      // diagonal): y_i - y_j is then an exact zero for pairs along a lattice row, whose sign of
+      // zero the transposed gradient must reproduce.
+      auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s.points.position);
+      const auto owner = spsph::test::to_host(s.points.owner);
+      const auto xn = spsph::test::to_host(s.nodes.position);
+      for (std::size_t j = 0; j < x.extent(0); ++j) {
+        x(j, 0) = xn(owner(j), 0) + (j % 2 == 0 ? 1 : -1) * dx / 3;
+        x(j, 1) = xn(owner(j), 1);
+      }
+      Kokkos::deep_copy(s.points.position, x);
+    } else {
+      spsph::test::Random rng(7);
+      for (auto* x : {&s.nodes.position, &s.points.position}) {
+        auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), *x);
+        for (std::size_t i = 0; i < h.extent(0); ++i)
+          for (int d = 0; d < D; ++d) h(i, d) += 0.2 * dx * (2 * rng.uniform() - 1);
+        Kokkos::deep_copy(*x, h);
+      }
+      // Densities that differ per particle, so that a weight taken with the wrong set's volume shows.
+      for (auto* rho : {&s.nodes.density, &s.points.density}) {
+        auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), *rho);
+        for (std::size_t i = 0; i < h.extent(0); ++i) h(i) *= 1 + 0.1 * rng.uniform();
+        Kokkos::deep_copy(*rho, h);
+      }
+    }
+    const auto node_grid = spsph::build_cell_grid(Exec(), s.nodes.position, radius);
+    const auto point_grid = spsph::build_cell_grid(Exec(), s.points.position, radius);
+    spsph::update_neighbour_list(Exec(), s.node_to_points, s.nodes.position, point_grid, radius);
+    spsph::update_neighbour_list(Exec(), s.point_to_nodes, s.points.position, node_grid, radius);
+    return s;
+  }
+
+  template <class V>
+  static std::vector<Real> values(const V& v, std::size_t rows) {
+    const auto h = spsph::test::to_host(v);
+    std::vector<Real> out;
+    for (std::size_t i = 0; i < rows; ++i) {
+      if constexpr (static_cast<int>(V::rank) == 1)
+        out.push_back(h(i));
+      else
+        for (std::size_t c = 0; c < h.extent(1); ++c) out.push_back(h(i, c));
+    }
+    return out;
+  }
+
+  /// Bitwise equality, so that -0 against +0 fails too.
+  static void expect_bitwise_equal(const std::vector<Real>& got, const std::vector<Real>& ref, const char* what) {
+    ASSERT_EQ(got.size(), ref.size()) << what;
+    std::size_t differ = 0, first = got.size();
+    for (std::size_t k = 0; k < got.size(); ++k)
+      if (std::memcmp(&got[k], &ref[k], sizeof(Real)) != 0) {
+        if (first == got.size()) first = k;
+        ++differ;
+      }
+    EXPECT_EQ(differ, 0u) << what << ": first at " << first << ": " << (first < got.size() ? got[first] : 0) << " vs "
+                          << (first < ref.size() ? ref[first] : 0);
+  }
+};
+
+TYPED_TEST_SUITE(TransposedPairsTest, spsph::test::BackendsInDims<2>);
+
+TYPED_TEST(TransposedPairsTest, SlotsPointAtTheSamePairInTheOtherList) {
+  using T = TestFixture;
+  const Real radius = 1.1 * typename T::Kernel(1.2 * T::dx).support_radius();
+  for (const bool jitter : {false, true}) {
+    const auto s = T::make_sets(jitter, radius);
+    spsph::IndexField<typename T::MS> slots;
+    ASSERT_TRUE(spsph::transpose_pair_slots(typename T::Exec(), s.node_to_points, s.point_to_nodes, slots));
+    const auto a_off = spsph::test::to_host(s.node_to_points.offsets);
+    const auto a_nb = spsph::test::to_host(s.node_to_points.neighbours);
+    const auto b_off = spsph::test::to_host(s.point_to_nodes.offsets);
+    const auto b_nb = spsph::test::to_host(s.point_to_nodes.neighbours);
+    const auto slot = spsph::test::to_host(slots);
+    ASSERT_GT(s.node_to_points.num_pairs(), 0u);
+    std::vector<int> hits(s.point_to_nodes.num_pairs(), 0);
+    for (std::size_t i = 0; i + 1 < a_off.extent(0); ++i)
+      for (int k = a_off(i); k < a_off(i + 1); ++k) {
+        const int j = a_nb(k);
+        int expected = -1;  // brute force: the entry of target j whose source is i
+        for (int t = b_off(j); t < b_off(j + 1); ++t)
+          if (b_nb(t) == static_cast<int>(i)) expected = t;
+        ASSERT_GE(expected, 0) << "pair " << i << "-" << j << " missing from the transposed list";
+        EXPECT_EQ(slot(k), expected) << "pair " << k;
+        ++hits[expected];
+      }
+    for (const int h : hits) EXPECT_EQ(h, 1) << "every transposed slot receives exactly one pair";
+  }
+}
+
+TYPED_TEST(TransposedPairsTest, ListsThatAreNotTransposesAreRefused) {
+  using T = TestFixture;
+  const Real radius = 1.1 * typename T::Kernel(1.2 * T::dx).support_radius();
+  auto s = T::make_sets(true, radius);
+  spsph::IndexField<typename T::MS> slots;
+  // A shorter radius for one list: its pair count differs.
+  const auto node_grid = spsph::build_cell_grid(typename T::Exec(), s.nodes.position, radius);
+  spsph::NeighbourList<typename T::MS> shorter;
+  spsph::update_neighbour_list(typename T::Exec(), shorter, s.points.position, node_grid, 0.8 * radius);
+  EXPECT_FALSE(spsph::transpose_pair_slots(typename T::Exec(), s.node_to_points, shorter, slots));
+  // The same pair count, but one source swapped for a node that does not list that stress-point.
+  auto swapped = s.point_to_nodes;
+  swapped.neighbours = spsph::IndexField<typename T::MS>("swapped", s.point_to_nodes.neighbours.extent(0));
+  Kokkos::deep_copy(swapped.neighbours, s.point_to_nodes.neighbours);
+  auto nb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), swapped.neighbours);
+  const auto off = spsph::test::to_host(swapped.offsets);
+  const int far_node = static_cast<int>(s.nodes.size()) - 1;  // the opposite corner from stress-point 0
+  ASSERT_GT(off(1), 0);
+  nb(off(0)) = far_node;
+  Kokkos::deep_copy(swapped.neighbours, nb);
+  EXPECT_FALSE(spsph::transpose_pair_slots(typename T::Exec(), s.node_to_points, swapped, slots));
+  EXPECT_TRUE(spsph::transpose_pair_slots(typename T::Exec(), s.node_to_points, s.point_to_nodes, slots));
+}
+
+TYPED_TEST(TransposedPairsTest, BothWaysRefreshIsBitwiseTheTwoSeparateRefreshes) {
+  using T = TestFixture;
+  using E = typename T::Exec;
+  using M = typename T::MS;
+  const typename T::Kernel kernel(1.2 * T::dx);
+  const Real radius = 1.1 * kernel.support_radius();
+  for (const bool jitter : {false, true})
+    for (const auto method : {spsph::InterpolationMethod::Shepard, spsph::InterpolationMethod::Average})
+      for (const int cspm : {0, 1, 2, 3}) {  // bit 0: on the node list, bit 1: on the stress-point list
+        SCOPED_TRACE(::testing::Message() << (jitter ? "jittered" : "lattice") << ", "
+                                          << (method == spsph::InterpolationMethod::Shepard ? "Shepard" : "Average")
+                                          << ", CSPM bits " << cspm);
+        const auto s = T::make_sets(jitter, radius);
+        const std::size_t n = s.nodes.size(), m = s.points.size();
+        spsph::TensorField<T::D, M> node_cspm, point_cspm;
+        if (cspm & 1) {
+          node_cspm = spsph::TensorField<T::D, M>("node_cspm", n);
+          spsph::compute_cspm_correction(E(), s.node_to_points, s.nodes.position, s.points.position, s.points.mass,
+                                         s.points.density, kernel, node_cspm);
+        }
+        if (cspm & 2) {
+          point_cspm = spsph::TensorField<T::D, M>("point_cspm", m);
+          spsph::compute_cspm_correction(E(), s.point_to_nodes, s.points.position, s.nodes.position, s.nodes.mass,
+                                         s.nodes.density, kernel, point_cspm);
+        }
+        spsph::InterpolationWeights<M> node_phi, point_phi, node_phi_ref, point_phi_ref;
+        spsph::TransferPairCache<T::D, M> node_pairs, point_pairs, node_pairs_ref, point_pairs_ref;
+        spsph::refresh_transfer_pairs(E(), method, s.node_to_points, s.nodes.position, s.points.position, s.points.mass,
+                                      s.points.density, kernel, node_cspm, node_phi_ref, node_pairs_ref);
+        spsph::refresh_transfer_pairs(E(), method, s.point_to_nodes, s.points.position, s.nodes.position, s.nodes.mass,
+                                      s.nodes.density, kernel, point_cspm, point_phi_ref, point_pairs_ref);
+        spsph::IndexField<M> slots;
+        ASSERT_TRUE(spsph::transpose_pair_slots(E(), s.node_to_points, s.point_to_nodes, slots));
+        spsph::refresh_transfer_pairs_both_ways(E(), method, s.node_to_points, s.point_to_nodes, slots,
+                                                s.nodes.position, s.nodes.mass, s.nodes.density, s.points.position,
+                                                s.points.mass, s.points.density, kernel, node_cspm, point_cspm,
+                                                node_phi, node_pairs, point_phi, point_pairs);
+        const std::size_t pairs = s.node_to_points.num_pairs();
+        T::expect_bitwise_equal(T::values(node_phi, pairs), T::values(node_phi_ref, pairs), "node phi");
+        T::expect_bitwise_equal(T::values(point_phi, pairs), T::values(point_phi_ref, pairs), "stress-point phi");
+        T::expect_bitwise_equal(T::values(node_pairs.grad_w, pairs), T::values(node_pairs_ref.grad_w, pairs),
+                                "node grad W");
+        T::expect_bitwise_equal(T::values(point_pairs.grad_w, pairs), T::values(point_pairs_ref.grad_w, pairs),
+                                "stress-point grad W");
+        T::expect_bitwise_equal(T::values(node_pairs.grad_w_cspm, pairs), T::values(node_pairs_ref.grad_w_cspm, pairs),
+                                "node corrected grad W");
+        T::expect_bitwise_equal(T::values(point_pairs.grad_w_cspm, pairs),
+                                T::values(point_pairs_ref.grad_w_cspm, pairs), "stress-point corrected grad W");
+        // Not vacuous: weights that sum to one per target, pairs beyond the support with W = 0,
+        // and (on the lattice) gradients with an exact zero component, whose sign is compared.
+        const auto phi = T::values(point_phi, pairs);
+        std::size_t zero_weights = 0;
+        for (const Real p : phi) zero_weights += p == 0 ? 1 : 0;
+        EXPECT_GT(zero_weights, 0u) << "no pair beyond the support: the skin's pairs are not exercised";
+        if (!jitter) {
+          std::size_t zero_components = 0;
+          for (const Real g : T::values(point_pairs.grad_w, pairs)) zero_components += g == 0 ? 1 : 0;
+          EXPECT_GT(zero_components, 2 * zero_weights) << "no lattice-aligned pairs";
+        }
+      }
+}
+
+}  // namespace
