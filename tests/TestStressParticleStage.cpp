@@ -291,12 +291,15 @@ class StressParticleStageTest : public ::testing::Test {
     spsph::PairKernelCache<2, MS> node_node_pairs;
     spsph::update_pair_kernel_cache(exec, s.node_to_nodes, nodes.position, nodes.position, kernel, node_node_pairs);
     const auto node_set = spsph::moving_particles(nodes.velocity, nodes.mass, nodes.density);
+    spsph::ParticleVolumes<MS> point_volumes, node_volumes;
+    spsph::update_particle_volumes(exec, points.mass, points.density, point_volumes);
+    spsph::update_particle_volumes(exec, nodes.mass, nodes.density, node_volumes);
     spsph::stress_particle_node_stage(exec, s.node_to_points, node_pairs, s.node_to_nodes, node_node_pairs, node_set,
-                                      spsph::stress_carriers(points.mass, points.density, points.stress),
+                                      spsph::stress_carriers(points.mass, points.density, point_volumes, points.stress),
                                       constraints_for(s, c), parameters(c, material), node_stress, acceleration);
-    spsph::stress_particle_point_stage(exec, s.point_to_nodes, point_pairs, node_set, points.stress,
-                                       points.plastic_strain, material, stage_time, sp_velocity, stress_rate,
-                                       plastic_rate);
+    spsph::stress_particle_point_stage(exec, s.point_to_nodes, point_pairs, node_set, node_volumes.volume,
+                                       points.stress, points.plastic_strain, material, stage_time, sp_velocity,
+                                       stress_rate, plastic_rate);
     exec.fence();
     return {flatten(node_stress), flatten(acceleration), flatten(sp_velocity), flatten(stress_rate),
             flatten(plastic_rate)};

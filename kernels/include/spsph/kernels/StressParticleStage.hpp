@@ -233,7 +233,8 @@ KOKKOS_INLINE_FUNCTION void accumulate_node_viscosity(const MomentumParameters<D
 /// applied) and the node acceleration, in one pass over the stress-point pairs: the node's own
 /// stress enters the momentum sum only through sum_j m_j grad W_ij (symmetric form) or
 /// sum_j V_j grad~W_ij (CSPM form), so it can be applied after the pass. `node_pairs` (the node ->
-/// node list's kernel data) is only read when AV is on.
+/// node list's kernel data) is only read when AV is on. `points.volumes` must hold
+/// update_particle_volumes of points.mass and points.density (m_j / rho_j^2 and V_j per pair).
 template <class ExecSpace, int Dim, class MemorySpace, class StressView, class Boundary = NoBoundary<Dim>>
 void stress_particle_node_stage(
     const ExecSpace& exec, const NeighbourList<MemorySpace>& to_points,
@@ -246,7 +247,8 @@ void stress_particle_node_stage(
   const auto node_mass = nodes.mass;
   const auto node_density = nodes.density;
   const auto sp_mass = points.mass;
-  const auto sp_density = points.density;
+  const auto sp_volume = points.volumes.volume;
+  const auto sp_mass_over_density2 = points.volumes.mass_over_density2;
   const auto sp_stress = points.stress;
   MomentumParameters<Dim> viscosity_only = params;  // AV alone over node-node pairs (zero stresses)
   viscosity_only.cspm = false;
@@ -267,9 +269,8 @@ void stress_particle_node_stage(
         for (int k = to_points.begin(i); k < to_points.end(i); ++k) {
           const int j = to_points.neighbour(k);
           for (int c = 0; c < ncomp; ++c) sigma[c] += phi(k) * sp_stress(j, c);
-          const Real rho_j = sp_density(j);
-          const Real c_j = cspm ? sp_mass(j) / rho_j : sp_mass(j);
-          const Real f_j = cspm ? sp_mass(j) / rho_j : sp_mass(j) / (rho_j * rho_j);
+          const Real c_j = cspm ? sp_volume(j) : sp_mass(j);
+          const Real f_j = cspm ? sp_volume(j) : sp_mass_over_density2(j);
           load_stress_matrix<Dim>(sp_stress, j, sj);
           for (int b = 0; b < Dim; ++b) sum_grad[b] += c_j * grad_w(k, b);
           for (int a = 0; a < Dim; ++a)
@@ -304,21 +305,18 @@ void stress_particle_node_stage(
 
 /// Stress-point loop of a stage: writes the transferred stress-point velocity and the stress and
 /// plastic-strain rates, in one pass over the node pairs: sum V_i (u_i - u_j) dW =
-/// sum V_i u_i dW - u_j sum V_i dW. The velocity gradient uses pairs.grad_w_cspm (the corrected
+/// sum V_i u_i dW - u_j sum V_i dW, with V_i = node_volume(i) (update_particle_volumes of the
+/// nodes' mass and stage density). The velocity gradient uses pairs.grad_w_cspm (the corrected
 /// gradient when the cache was built with a CSPM correction).
 template <class ExecSpace, int Dim, class MemorySpace, class Material, class StressView,
           class Boundary = NoBoundary<Dim>>
-void stress_particle_point_stage(const ExecSpace& exec, const NeighbourList<MemorySpace>& to_nodes,
-                                 const TransferPairCache<Dim, MemorySpace>& pairs,
-                                 const MovingParticles<Dim, MemorySpace>& nodes, const StressView& sp_stress,
-                                 const nondeduced_t<ScalarField<MemorySpace>>& sp_plastic, const Material& material,
-                                 Real time, const nondeduced_t<VectorField<Dim, MemorySpace>>& sp_velocity,
-                                 const StressView& stress_rate,
-                                 const nondeduced_t<ScalarField<MemorySpace>>& plastic_strain_rate,
-                                 const Boundary& boundary = Boundary{}) {
+void stress_particle_point_stage(
+    const ExecSpace& exec, const NeighbourList<MemorySpace>& to_nodes, const TransferPairCache<Dim, MemorySpace>& pairs,
+    const MovingParticles<Dim, MemorySpace>& nodes, const nondeduced_t<ScalarField<MemorySpace>>& node_volume,
+    const StressView& sp_stress, const nondeduced_t<ScalarField<MemorySpace>>& sp_plastic, const Material& material,
+    Real time, const nondeduced_t<VectorField<Dim, MemorySpace>>& sp_velocity, const StressView& stress_rate,
+    const nondeduced_t<ScalarField<MemorySpace>>& plastic_strain_rate, const Boundary& boundary = Boundary{}) {
   const auto node_velocity = nodes.velocity;
-  const auto node_mass = nodes.mass;
-  const auto node_density = nodes.density;
   const auto phi = pairs.phi;
   const auto grad_w = pairs.grad_w_cspm;
   Kokkos::parallel_for(
@@ -327,7 +325,7 @@ void stress_particle_point_stage(const ExecSpace& exec, const NeighbourList<Memo
         Real u[Dim] = {}, sum_grad[Dim] = {}, grad[Dim][Dim] = {};
         for (int k = to_nodes.begin(j); k < to_nodes.end(j); ++k) {
           const int i = to_nodes.neighbour(k);
-          const Real volume = node_mass(i) / node_density(i);
+          const Real volume = node_volume(i);
           Real dw[Dim];
           for (int b = 0; b < Dim; ++b) {
             dw[b] = volume * grad_w(k, b);

@@ -128,6 +128,9 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
     if (settings_.continuity_density) {
       density_.begin(exec_);
       Kokkos::deep_copy(exec_, point_stage_density_, points_.density);
+    } else {  // masses and densities stay as they are for the whole step
+      update_particle_volumes(exec_, points_.mass, points_.density, point_volumes_);
+      update_particle_volumes(exec_, nodes_.mass, nodes_.density, node_volumes_);
     }
   }
 
@@ -144,13 +147,16 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
       node_continuity_density_rate(exec_, node_to_nodes_, node_node_pairs_, velocity_.stage, nodes_.mass,
                                    density_.stage, node_walls_, density_.rate);
       point_density = point_stage_density_;
+      update_particle_volumes(exec_, points_.mass, point_density, point_volumes_);
+      update_particle_volumes(exec_, nodes_.mass, density_.stage, node_volumes_);
     }
     stress_particle_node_stage(exec_, node_to_points_, node_pairs_, node_to_nodes_, node_node_pairs_, nodes,
-                               stress_carriers(points_.mass, point_density, stress_.stage), constraints_, params,
-                               node_stress_, velocity_.rate, node_walls_);
+                               stress_carriers(points_.mass, point_density, point_volumes_, stress_.stage),
+                               constraints_, params, node_stress_, velocity_.rate, node_walls_);
     walls_.add_repulsion(exec_, repulsion_pairs_, nodes_.position, velocity_.rate);
-    stress_particle_point_stage(exec_, point_to_nodes_, point_pairs_, nodes, stress_.stage, plastic_.stage, material_,
-                                t, points_.velocity, stress_.rate, plastic_.rate, point_walls_);
+    stress_particle_point_stage(exec_, point_to_nodes_, point_pairs_, nodes, node_volumes_.volume, stress_.stage,
+                                plastic_.stage, material_, t, points_.velocity, stress_.rate, plastic_.rate,
+                                point_walls_);
   }
 
   /// Stage update; velocity constraints, isolated nodes and the stress return on its state (at t).
@@ -482,7 +488,8 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
   TensorField<Dim, memory_space> node_cspm_, point_cspm_;  // empty without CSPM
   InterpolationWeights<memory_space> node_phi_, point_phi_;
   TransferPairCache<Dim, memory_space> node_pairs_, point_pairs_;
-  PairKernelCache<Dim, memory_space> node_node_pairs_;  // node -> node kernel data, for AV and continuity
+  PairKernelCache<Dim, memory_space> node_node_pairs_;          // node -> node kernel data, for AV and continuity
+  ParticleVolumes<memory_space> point_volumes_, node_volumes_;  // of the stage's masses and densities
   DummyWalls<Dim, memory_space> walls_;
   NeighbourList<memory_space> repulsion_pairs_;                 // node -> repulsive boundary particles
   DummyWallPairs<Dim, memory_space> node_walls_, point_walls_;  // -> dummy pairs (inactive without walls)
