@@ -138,7 +138,7 @@ void refresh_transfer_pairs(const ExecSpace& exec, InterpolationMethod method, c
 /// `transposed` (target j, source i) with the unnormalised weight of source i and grad W_ji =
 /// -grad W_ij; a second pass normalises the transposed rows. r_ji = r_ij exactly in floating point
 /// ((a - b)^2 = (b - a)^2), so W and grad W = (dW/dr / r) x_ji are bitwise those of two
-/// refresh_transfer_pairs calls, and so are both caches (TestStressParticleStage checks it).
+/// refresh_transfer_pairs calls, and so are both caches (TestTransposedPairs checks it).
 template <class ExecSpace, int Dim, class MemorySpace, class Kernel>
 void refresh_transfer_pairs_both_ways(
     const ExecSpace& exec, InterpolationMethod method, const NeighbourList<MemorySpace>& list,
