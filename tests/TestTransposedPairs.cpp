@@ -1,7 +1,8 @@
 // The node -> stress-point and stress-point -> node lists hold the same pairs; TransposedPairs.hpp
-// maps one list's pairs to the other's slots, and refresh_transfer_pairs_both_ways fills both
-// transfer caches in one pass. Checked here against a brute-force search for the transposed entry
-// and against two separate refresh_transfer_pairs calls (bitwise, signs of zero included), on a
+// builds the second as the transpose of the first, with a map of one list's pairs to the other's
+// slots, and refresh_transfer_pairs_both_ways fills both transfer caches in one pass. Checked here
+// against the list a grid search builds (the same rows, sorted), a brute-force search for each
+// pair's transposed entry, and two separate refresh_transfer_pairs calls (bitwise, signs of zero included), on a
 // 10 x 10 lattice of nodes with two stress-points each at (+-dx/3, 0) (exact zeros in y_ij along
 // lattice rows) and on IIB stress-points with everything jittered, with lists built as a solver builds them (cell
 // grids, radius = support x 1.1, so that some pairs lie beyond the support with W = grad W = 0), Shepard and Average
@@ -19,7 +20,9 @@
 #include <spsph/kernels/StressParticleStage.hpp>
 #include <spsph/kernels/TransposedPairs.hpp>
 
+#include <algorithm>
 #include <cstring>
+#include <stdexcept>
 #include <vector>
 
 namespace {
@@ -38,7 +41,9 @@ class TransposedPairsTest : public ::testing::Test {
   struct Sets {
     spsph::NodeSet<D, MS> nodes;
     spsph::StressPointSet<D, MS> points;
-    spsph::NeighbourList<MS> node_to_points, point_to_nodes;
+    spsph::NeighbourList<MS> node_to_points, point_to_nodes;  // both by grid search
+    spsph::NeighbourList<MS> transposed;                      // transpose_neighbour_list(node_to_points)
+    spsph::IndexField<MS> slots;                              // ... and its slot map
   };
 
   /// Nodes and IIB stress-points on a lattice, optionally jittered by up to 0.2 dx, with the two
@@ -82,6 +87,7 @@ class TransposedPairsTest : public ::testing::Test {
     const auto point_grid = spsph::build_cell_grid(Exec(), s.points.position, radius);
     spsph::update_neighbour_list(Exec(), s.node_to_points, s.nodes.position, point_grid, radius);
     spsph::update_neighbour_list(Exec(), s.point_to_nodes, s.points.position, node_grid, radius);
+    spsph::transpose_neighbour_list(Exec(), s.node_to_points, s.points.size(), s.transposed, s.slots);
     return s;
   }
 
@@ -114,20 +120,40 @@ class TransposedPairsTest : public ::testing::Test {
 
 TYPED_TEST_SUITE(TransposedPairsTest, spsph::test::BackendsInDims<2>);
 
+TYPED_TEST(TransposedPairsTest, TransposeHoldsTheSearchedRowsInAscendingOrder) {
+  using T = TestFixture;
+  const Real radius = 1.1 * typename T::Kernel(1.2 * T::dx).support_radius();
+  for (const bool jitter : {false, true}) {
+    const auto s = T::make_sets(jitter, radius);
+    ASSERT_GT(s.node_to_points.num_pairs(), 0u);
+    ASSERT_EQ(s.transposed.num_targets(), s.points.size());
+    ASSERT_EQ(s.transposed.num_pairs(), s.point_to_nodes.num_pairs());
+    EXPECT_EQ(s.transposed.radius, radius);
+    const auto ref_off = spsph::test::to_host(s.point_to_nodes.offsets);
+    const auto ref_nb = spsph::test::to_host(s.point_to_nodes.neighbours);
+    const auto off = spsph::test::to_host(s.transposed.offsets);
+    const auto nb = spsph::test::to_host(s.transposed.neighbours);
+    for (std::size_t j = 0; j < s.points.size(); ++j) {
+      std::vector<int> ref(ref_nb.data() + ref_off(j), ref_nb.data() + ref_off(j + 1));
+      std::sort(ref.begin(), ref.end());
+      const std::vector<int> got(nb.data() + off(j), nb.data() + off(j + 1));
+      ASSERT_EQ(got, ref) << "row of stress-point " << j << " (the searched row, sorted)";
+    }
+  }
+}
+
 TYPED_TEST(TransposedPairsTest, SlotsPointAtTheSamePairInTheOtherList) {
   using T = TestFixture;
   const Real radius = 1.1 * typename T::Kernel(1.2 * T::dx).support_radius();
   for (const bool jitter : {false, true}) {
     const auto s = T::make_sets(jitter, radius);
-    spsph::IndexField<typename T::MS> slots;
-    ASSERT_TRUE(spsph::transpose_pair_slots(typename T::Exec(), s.node_to_points, s.point_to_nodes, slots));
     const auto a_off = spsph::test::to_host(s.node_to_points.offsets);
     const auto a_nb = spsph::test::to_host(s.node_to_points.neighbours);
-    const auto b_off = spsph::test::to_host(s.point_to_nodes.offsets);
-    const auto b_nb = spsph::test::to_host(s.point_to_nodes.neighbours);
-    const auto slot = spsph::test::to_host(slots);
+    const auto b_off = spsph::test::to_host(s.transposed.offsets);
+    const auto b_nb = spsph::test::to_host(s.transposed.neighbours);
+    const auto slot = spsph::test::to_host(s.slots);
     ASSERT_GT(s.node_to_points.num_pairs(), 0u);
-    std::vector<int> hits(s.point_to_nodes.num_pairs(), 0);
+    std::vector<int> hits(s.transposed.num_pairs(), 0);
     for (std::size_t i = 0; i + 1 < a_off.extent(0); ++i)
       for (int k = a_off(i); k < a_off(i + 1); ++k) {
         const int j = a_nb(k);
@@ -142,28 +168,26 @@ TYPED_TEST(TransposedPairsTest, SlotsPointAtTheSamePairInTheOtherList) {
   }
 }
 
-TYPED_TEST(TransposedPairsTest, ListsThatAreNotTransposesAreRefused) {
+TYPED_TEST(TransposedPairsTest, StorageIsReusedAndSourcesOutOfRangeAreRefused) {
   using T = TestFixture;
+  using E = typename T::Exec;
   const Real radius = 1.1 * typename T::Kernel(1.2 * T::dx).support_radius();
   auto s = T::make_sets(true, radius);
-  spsph::IndexField<typename T::MS> slots;
-  // A shorter radius for one list: its pair count differs.
-  const auto node_grid = spsph::build_cell_grid(typename T::Exec(), s.nodes.position, radius);
-  spsph::NeighbourList<typename T::MS> shorter;
-  spsph::update_neighbour_list(typename T::Exec(), shorter, s.points.position, node_grid, 0.8 * radius);
-  EXPECT_FALSE(spsph::transpose_pair_slots(typename T::Exec(), s.node_to_points, shorter, slots));
-  // The same pair count, but one source swapped for a node that does not list that stress-point.
-  auto swapped = s.point_to_nodes;
-  swapped.neighbours = spsph::IndexField<typename T::MS>("swapped", s.point_to_nodes.neighbours.extent(0));
-  Kokkos::deep_copy(swapped.neighbours, s.point_to_nodes.neighbours);
-  auto nb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), swapped.neighbours);
-  const auto off = spsph::test::to_host(swapped.offsets);
-  const int far_node = static_cast<int>(s.nodes.size()) - 1;  // the opposite corner from stress-point 0
-  ASSERT_GT(off(1), 0);
-  nb(off(0)) = far_node;
-  Kokkos::deep_copy(swapped.neighbours, nb);
-  EXPECT_FALSE(spsph::transpose_pair_slots(typename T::Exec(), s.node_to_points, swapped, slots));
-  EXPECT_TRUE(spsph::transpose_pair_slots(typename T::Exec(), s.node_to_points, s.point_to_nodes, slots));
+  // Transposing again into the same storage (a solver's rebuild) gives the same list and slots.
+  const auto first = spsph::test::to_host(s.transposed.neighbours);
+  const auto first_slots = spsph::test::to_host(s.slots);
+  const auto* storage = s.transposed.neighbours.data();
+  spsph::transpose_neighbour_list(E(), s.node_to_points, s.points.size(), s.transposed, s.slots);
+  EXPECT_EQ(s.transposed.neighbours.data(), storage);
+  const auto again = spsph::test::to_host(s.transposed.neighbours);
+  const auto again_slots = spsph::test::to_host(s.slots);
+  for (std::size_t t = 0; t < s.transposed.num_pairs(); ++t) {
+    ASSERT_EQ(again(t), first(t)) << "entry " << t;
+    ASSERT_EQ(again_slots(t), first_slots(t)) << "slot " << t;
+  }
+  // Fewer sources than the list names: refused, not written out of bounds.
+  EXPECT_THROW(spsph::transpose_neighbour_list(E(), s.node_to_points, s.points.size() - 1, s.transposed, s.slots),
+               std::invalid_argument);
 }
 
 TYPED_TEST(TransposedPairsTest, BothWaysRefreshIsBitwiseTheTwoSeparateRefreshes) {
@@ -188,21 +212,19 @@ TYPED_TEST(TransposedPairsTest, BothWaysRefreshIsBitwiseTheTwoSeparateRefreshes)
         }
         if (cspm & 2) {
           point_cspm = spsph::TensorField<T::D, M>("point_cspm", m);
-          spsph::compute_cspm_correction(E(), s.point_to_nodes, s.points.position, s.nodes.position, s.nodes.mass,
+          spsph::compute_cspm_correction(E(), s.transposed, s.points.position, s.nodes.position, s.nodes.mass,
                                          s.nodes.density, kernel, point_cspm);
         }
         spsph::InterpolationWeights<M> node_phi, point_phi, node_phi_ref, point_phi_ref;
         spsph::TransferPairCache<T::D, M> node_pairs, point_pairs, node_pairs_ref, point_pairs_ref;
         spsph::refresh_transfer_pairs(E(), method, s.node_to_points, s.nodes.position, s.points.position, s.points.mass,
                                       s.points.density, kernel, node_cspm, node_phi_ref, node_pairs_ref);
-        spsph::refresh_transfer_pairs(E(), method, s.point_to_nodes, s.points.position, s.nodes.position, s.nodes.mass,
+        spsph::refresh_transfer_pairs(E(), method, s.transposed, s.points.position, s.nodes.position, s.nodes.mass,
                                       s.nodes.density, kernel, point_cspm, point_phi_ref, point_pairs_ref);
-        spsph::IndexField<M> slots;
-        ASSERT_TRUE(spsph::transpose_pair_slots(E(), s.node_to_points, s.point_to_nodes, slots));
-        spsph::refresh_transfer_pairs_both_ways(E(), method, s.node_to_points, s.point_to_nodes, slots,
-                                                s.nodes.position, s.nodes.mass, s.nodes.density, s.points.position,
-                                                s.points.mass, s.points.density, kernel, node_cspm, point_cspm,
-                                                node_phi, node_pairs, point_phi, point_pairs);
+        spsph::refresh_transfer_pairs_both_ways(E(), method, s.node_to_points, s.transposed, s.slots, s.nodes.position,
+                                                s.nodes.mass, s.nodes.density, s.points.position, s.points.mass,
+                                                s.points.density, kernel, node_cspm, point_cspm, node_phi, node_pairs,
+                                                point_phi, point_pairs);
         const std::size_t pairs = s.node_to_points.num_pairs();
         T::expect_bitwise_equal(T::values(node_phi, pairs), T::values(node_phi_ref, pairs), "node phi");
         T::expect_bitwise_equal(T::values(point_phi, pairs), T::values(point_phi_ref, pairs), "stress-point phi");

@@ -11,7 +11,12 @@
 # (collapse_cohesive after 1000 steps: stress 3.9e-16, velocity 3.8e-16 relative), the 22
 # Stress-Particle and water runs stayed bitwise. Re-recorded when summary.json gained the metric
 # "neighbour_list_builds" (the only line added; every other line bitwise as before, also with the
-# one-pass refresh of both transfer lists, TransposedPairs.hpp). OMP_NUM_THREADS stays pinned.
+# one-pass refresh of both transfer lists, TransposedPairs.hpp). Re-recorded when the stress-point
+# -> node list became the transpose of the node -> stress-point list (rows in ascending node index
+# instead of the cell grid's order; Stress-Particle runs only): the 17 cohesive, elastic and water
+# runs stay within 1e-9 of the largest value per dataset (`spsph compare --rtol 1e-9`); the 9
+# non-cohesive (c = 0) Stress-Particle runs move more, as round-off decides which points yield (after
+# 300 steps up to 1.3e-6 relative in stress, 7e-2 in plastic strain). OMP_NUM_THREADS stays pinned.
 #
 #   check_golden.sh SPSPH WORK_DIR [ID]            check all runs (or one)
 #   check_golden.sh --record SPSPH WORK_DIR [ID]   (re)write the digests: only for an intended change

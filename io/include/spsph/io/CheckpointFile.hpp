@@ -23,7 +23,8 @@
 namespace spsph::io {
 
 /// Bumped whenever the layout or the meaning of a stored array changes: older files are refused.
-constexpr int checkpoint_format = 1;
+// 2: a Stress-Particle phase keeps two Verlet skins (node_list_skin/, transfer_list_skin/).
+constexpr int checkpoint_format = 2;
 
 /// Not a checkpoint spsph can read (missing, not HDF5, another format, a damaged file).
 class CheckpointError : public std::runtime_error {

@@ -132,9 +132,9 @@ void refresh_transfer_pairs(const ExecSpace& exec, InterpolationMethod method, c
       });
 }
 
-/// refresh_transfer_pairs of a list and of its transpose (`slots`: transpose_pair_slots of the
-/// two, TransposedPairs.hpp) at once, for Shepard and Average weights: one distance, W and grad W
-/// per pair instead of two. Pair k (target i, source j) of `list` also fills slot t = slots(k) of
+/// refresh_transfer_pairs of a list and of its transpose (`transposed` and `slots` as
+/// transpose_neighbour_list makes them, TransposedPairs.hpp) at once, for Shepard and Average weights: one distance, W
+/// and grad W per pair instead of two. Pair k (target i, source j) of `list` also fills slot t = slots(k) of
 /// `transposed` (target j, source i) with the unnormalised weight of source i and grad W_ji =
 /// -grad W_ij; a second pass normalises the transposed rows. r_ji = r_ij exactly in floating point
 /// ((a - b)^2 = (b - a)^2), so W and grad W = (dW/dr / r) x_ji are bitwise those of two

@@ -19,7 +19,11 @@
 // Neighbour lists (with a Verlet skin), CSPM matrices, transfer weights and kernel gradients are
 // refreshed once per step (InterpolationWeights.hpp; both transfer lists in one pass, as they hold
 // the same pairs, TransposedPairs.hpp) and shared by the four stages, each of which is two fused loops, one over the
-// nodes and one over the stress-points (StressParticleStage.hpp).
+// nodes and one over the stress-points (StressParticleStage.hpp). The lists have two skins: the node
+// lists (node -> node, node -> dummy) expire with the nodes' motion alone, the transfer lists
+// (node -> stress-point, its transpose, stress-point -> dummy) with the nodes' or the stress-points'.
+// The velocity-vector motion re-aims stress-points nearly every step while the block flows, which
+// with one skin for all rebuilt every list almost every step (bench/README.md).
 //
 // Motion (Sections 4.9, 6.0): nodes by Eq. (4.113), x += dt (u^n + u^{n+1}) / 2, or XSPH (4.115);
 // stress-points either follow their node at a fixed offset (outside approach, algorithm (A) of
@@ -78,7 +82,8 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
         kernel_(kernel),
         settings_(settings),
         constraints_(constraints),
-        skin_(kernel.support_radius(), settings.neighbour_skin, settings.update_positions) {
+        node_skin_(kernel.support_radius(), settings.neighbour_skin, settings.update_positions),
+        transfer_skin_(node_skin_) {
     check_settings();
     const std::size_t n = nodes.size(), m = points.size();
     node_stress_ = Stress("nodes.interpolated_stress", n);
@@ -111,7 +116,8 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
     if (walls.active() && (settings_.cspm_divergence || settings_.cspm_velocity_gradient))
       throw std::invalid_argument("StressParticlePhase: dummy-node walls are not combined with CSPM");
     walls_ = walls;
-    refresh_walls(true);
+    refresh_node_wall_pairs(true);
+    refresh_stress_point_wall_pairs(true);
   }
 
   /// The nodes' stage state for a coupling (PhaseStage.hpp).
@@ -226,14 +232,27 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
     optional_view("nodes/filter_reference", filter_reference_);
     optional_view("nodes/mobile", mobile_);
     optional_view("nodes/adapted", adapted_);
-    skin_.archive_state(archive, prefix + "verlet_skin/");
+    node_skin_.archive_state(archive, prefix + "node_list_skin/");
+    transfer_skin_.archive_state(archive, prefix + "transfer_list_skin/");
     long builds = list_builds_;
     archive_value(archive, prefix + "neighbour_list_builds", builds);
     archive_value(archive, prefix + "reset_stress_points", reset_stress_points_);
     archive_value(archive, prefix + "adapted_nodes", adapted_nodes_);
     if (!archive.restoring()) return;
-    skin_.rebuild_as_recorded(
-        exec_, [&](bool force) { refresh_geometry(force); }, nodes_.position, points_.position);
+    // Each skin's lists from the positions of their last build; then the pair data at the current ones.
+    node_skin_.rebuild_as_recorded(
+        exec_,
+        [&](bool force) {
+          if (force) rebuild_node_lists(), refresh_node_wall_pairs(true);
+        },
+        nodes_.position);
+    transfer_skin_.rebuild_as_recorded(
+        exec_,
+        [&](bool force) {
+          if (force) rebuild_transfer_lists(), refresh_stress_point_wall_pairs(true);
+        },
+        nodes_.position, points_.position);
+    refresh_geometry(false);
     list_builds_ = builds;
     exec_.fence();
   }
@@ -349,25 +368,16 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
     }
   }
 
-  /// Neighbour lists (rebuilt when `force` or when the Verlet skin ran out), then everything that
-  /// depends on positions: CSPM matrices, transfer weights, kernel gradients.
+  /// Neighbour lists, each set rebuilt when `force` or when its Verlet skin ran out, then everything
+  /// that depends on positions: CSPM matrices, transfer weights, kernel gradients, wall pairs.
   void refresh_geometry(bool force) {
-    const Real radius = skin_.radius();
-    const bool rebuild = skin_.expired(exec_, force, nodes_.position, points_.position);
-    if (rebuild) {
-      const auto node_grid = build_cell_grid(exec_, nodes_.position, radius);
-      const auto point_grid = build_cell_grid(exec_, points_.position, radius);
-      update_neighbour_list(exec_, node_to_points_, nodes_.position, point_grid, radius, SelfPairs::Include);
-      update_neighbour_list(exec_, point_to_nodes_, points_.position, node_grid, radius, SelfPairs::Include);
-      update_neighbour_list(exec_, node_to_nodes_, nodes_.position, node_grid, radius, SelfPairs::Include);
-      skin_.record(exec_, nodes_.position, points_.position);
-      ++list_builds_;
-      // The two transfer lists hold the same pairs: their per-step refresh can then be one pass.
-      transposed_lists_ = settings_.transfer != NodeStressPointTransfer::OwnerAverage &&
-                          settings_.interpolation != InterpolationMethod::Mls &&
-                          transpose_pair_slots(exec_, node_to_points_, point_to_nodes_, point_slot_of_node_pair_);
-    }
-    refresh_walls(rebuild);
+    const bool node_lists = node_skin_.expired(exec_, force, nodes_.position);
+    const bool transfer_lists = transfer_skin_.expired(exec_, force, nodes_.position, points_.position);
+    if (node_lists) rebuild_node_lists();
+    if (transfer_lists) rebuild_transfer_lists();
+    if (node_lists || transfer_lists) ++list_builds_;
+    refresh_node_wall_pairs(node_lists);
+    refresh_stress_point_wall_pairs(transfer_lists);
     refresh_transfer_geometry();
     if (settings_.zero_isolated_node_velocity) {
       if (isolated_.extent(0) != nodes_.size()) isolated_ = FlagField<memory_space>("nodes.isolated", nodes_.size());
@@ -376,6 +386,30 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
     // AV acts between nodes, and the continuity density sums over them
     if (settings_.av_alpha > 0 || settings_.av_beta > 0 || settings_.continuity_density)
       update_pair_kernel_cache(exec_, node_to_nodes_, nodes_.position, nodes_.position, kernel_, node_node_pairs_);
+  }
+
+  /// The node -> node list at the current node positions.
+  void rebuild_node_lists() {
+    const Real radius = node_skin_.radius();
+    const auto node_grid = build_cell_grid(exec_, nodes_.position, radius);
+    update_neighbour_list(exec_, node_to_nodes_, nodes_.position, node_grid, radius, SelfPairs::Include);
+    node_skin_.record(exec_, nodes_.position);
+  }
+
+  /// The node -> stress-point list at the current positions, and the stress-point -> node list as its
+  /// transpose (the same pairs; the slot map lets one pass refresh both, refresh_transfer_geometry).
+  void rebuild_transfer_lists() {
+    const Real radius = transfer_skin_.radius();
+    const auto point_grid = build_cell_grid(exec_, points_.position, radius);
+    update_neighbour_list(exec_, node_to_points_, nodes_.position, point_grid, radius, SelfPairs::Include);
+    transpose_neighbour_list(exec_, node_to_points_, points_.size(), point_to_nodes_, point_slot_of_node_pair_);
+    transfer_skin_.record(exec_, nodes_.position, points_.position);
+  }
+
+  /// Owner averaging and MLS weigh each list by its own rule; the other transfers refresh both at once.
+  bool one_pass_transfer_refresh() const {
+    return settings_.transfer != NodeStressPointTransfer::OwnerAverage &&
+           settings_.interpolation != InterpolationMethod::Mls;
   }
 
   /// CSPM matrices, transfer weights and kernel gradients of both transfer lists.
@@ -398,7 +432,7 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
                                  node_cspm_, node_pairs_);
       update_transfer_pair_cache(exec_, point_to_nodes_, points_.position, nodes_.position, kernel_, point_phi_,
                                  point_cspm_, point_pairs_);
-    } else if (transposed_lists_) {  // weights and gradients of both lists in one pass
+    } else if (one_pass_transfer_refresh()) {  // weights and gradients of both lists in one pass
       refresh_transfer_pairs_both_ways(exec_, settings_.interpolation, node_to_points_, point_to_nodes_,
                                        point_slot_of_node_pair_, nodes_.position, nodes_.mass, nodes_.density,
                                        points_.position, points_.mass, points_.density, kernel_, node_cspm_,
@@ -411,10 +445,15 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
     }
   }
 
-  void refresh_walls(bool rebuild) {
-    const Real radius = skin_.radius();
-    walls_.refresh_node_pairs(exec_, node_walls_, repulsion_pairs_, nodes_.position, kernel_, radius, rebuild);
-    if (walls_.active()) walls_.refresh(exec_, point_walls_, points_.position, kernel_, radius, rebuild);
+  /// Node -> dummy pairs (list rebuilt when `rebuild`) and the repulsion pairs.
+  void refresh_node_wall_pairs(bool rebuild) {
+    walls_.refresh_node_pairs(exec_, node_walls_, repulsion_pairs_, nodes_.position, kernel_, node_skin_.radius(),
+                              rebuild);
+  }
+  /// Stress-point -> dummy pairs (list rebuilt when `rebuild`).
+  void refresh_stress_point_wall_pairs(bool rebuild) {
+    if (walls_.active())
+      walls_.refresh(exec_, point_walls_, points_.position, kernel_, transfer_skin_.radius(), rebuild);
   }
 
   /// The once-per-step move: nodes by Eq. (4.113) or XSPH, stress-points by their motion rule, then
@@ -481,10 +520,10 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
   Kernel kernel_;
   StressParticleSettings<Dim> settings_;
   NodeConstraints<Dim, memory_space> constraints_;
-  VerletSkin<Dim, memory_space> skin_;
+  VerletSkin<Dim, memory_space> node_skin_;      // node -> node, node -> dummy
+  VerletSkin<Dim, memory_space> transfer_skin_;  // node <-> stress-point, stress-point -> dummy
   NeighbourList<memory_space> node_to_points_, point_to_nodes_, node_to_nodes_;
-  IndexField<memory_space> point_slot_of_node_pair_;       // transpose_pair_slots(node_to_points_, point_to_nodes_)
-  bool transposed_lists_ = false;                          // ... found every pair in both lists
+  IndexField<memory_space> point_slot_of_node_pair_;       // transpose_neighbour_list(node_to_points_, ...)
   TensorField<Dim, memory_space> node_cspm_, point_cspm_;  // empty without CSPM
   InterpolationWeights<memory_space> node_phi_, point_phi_;
   TransferPairCache<Dim, memory_space> node_pairs_, point_pairs_;
