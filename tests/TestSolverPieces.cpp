@@ -12,12 +12,16 @@
 #include <spsph/kernels/CspmCorrection.hpp>
 #include <spsph/kernels/MomentumRate.hpp>
 #include <spsph/kernels/NodeConstraints.hpp>
+#include <spsph/kernels/PairKernelCache.hpp>
 #include <spsph/kernels/PositionUpdate.hpp>
 #include <spsph/kernels/VelocityGradient.hpp>
 #include <spsph/solver/Rk4.hpp>
 #include <spsph/solver/StandardSphSolver.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <vector>
 
 namespace {
 
@@ -183,8 +187,9 @@ TEST(PositionUpdate, XsphMovesWithTheSmoothedVelocityAndDisplacementAccumulates)
   Kokkos::deep_copy(x0, nodes.position);
   spsph::VectorField<2, MS> disp("disp", nodes.size()), scratch("scratch", nodes.size());
   const Real dt = 0.01, eps = 0.5;
-  spsph::update_positions(Exec(), list, nodes.position, nodes.velocity, nodes.velocity, nodes.mass, nodes.density, w,
-                          dt, eps, true, disp, scratch);
+  spsph::ParticleVolumes<MS> volumes;
+  spsph::update_positions(Exec(), list, Kokkos::View<Real*, MS>(), nodes.position, nodes.velocity, nodes.velocity,
+                          nodes.mass, nodes.density, w, dt, eps, true, disp, scratch, volumes);
   const auto x1 = spsph::test::to_host(nodes.position);
   const auto d = spsph::test::to_host(disp);
   // The moving node is slowed by its resting neighbours: (1 - eps sum_j V_j W_ij) instead of 1.
@@ -194,6 +199,57 @@ TEST(PositionUpdate, XsphMovesWithTheSmoothedVelocityAndDisplacementAccumulates)
   // Its neighbours are dragged along; displacement equals the position change.
   EXPECT_GT(x1(15, 0) - x0(15, 0), 0.0);
   for (std::size_t i = 0; i < nodes.size(); ++i) EXPECT_NEAR(d(i, 0), x1(i, 0) - x0(i, 0), 1e-15);
+}
+
+TEST(PositionUpdate, XsphWithCachedKernelValuesIsBitwiseTheEvaluatedOne) {
+  // Jittered nodes with differing densities and velocities; the list carries a skin, so some pairs
+  // lie beyond the support (W = 0). The cached W_ij (PairKernelCache with values) must give the
+  // same bits as evaluating the kernel in the update.
+  auto nodes = block_2d(8, 0.1, 0.0);
+  {
+    spsph::test::Random rng(3);
+    auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), nodes.position);
+    auto u = Kokkos::create_mirror_view(nodes.velocity);
+    auto rho = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), nodes.density);
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      for (int d = 0; d < 2; ++d) x(i, d) += 0.02 * (2 * rng.uniform() - 1), u(i, d) = 2 * rng.uniform() - 1;
+      rho(i) *= 1 + 0.1 * rng.uniform();
+    }
+    Kokkos::deep_copy(nodes.position, x);
+    Kokkos::deep_copy(nodes.velocity, u);
+    Kokkos::deep_copy(nodes.density, rho);
+  }
+  const spsph::CubicSplineKernel<2> w(0.12);
+  const auto list = spsph::find_neighbours(Exec(), nodes.position, nodes.position, 1.1 * w.support_radius());
+  spsph::PairKernelCache<2, MS> cache;
+  spsph::update_pair_kernel_cache(Exec(), list, nodes.position, nodes.position, w, cache, true);
+  ASSERT_GE(cache.w.extent(0), list.num_pairs());
+  const auto values = spsph::test::to_host(cache.w);
+  std::size_t beyond = 0;
+  for (std::size_t k = 0; k < list.num_pairs(); ++k) beyond += values(k) == 0 ? 1 : 0;
+  EXPECT_GT(beyond, 0u) << "no pair beyond the support";
+  std::vector<std::vector<Real>> moves;
+  for (const bool cached : {false, true}) {
+    spsph::VectorField<2, MS> position("x", nodes.size()), disp("disp", nodes.size()), scratch("s", nodes.size());
+    Kokkos::deep_copy(position, nodes.position);
+    spsph::ParticleVolumes<MS> volumes;
+    spsph::update_positions(Exec(), list, cached ? cache.w : Kokkos::View<Real*, MS>(), position, nodes.velocity,
+                            nodes.velocity, nodes.mass, nodes.density, w, 0.01, 0.5, true, disp, scratch, volumes);
+    const auto d = spsph::test::to_host(disp);
+    moves.emplace_back();
+    for (std::size_t i = 0; i < nodes.size(); ++i) moves.back().push_back(d(i, 0)), moves.back().push_back(d(i, 1));
+  }
+  ASSERT_EQ(moves[0].size(), moves[1].size());
+  EXPECT_EQ(std::memcmp(moves[0].data(), moves[1].data(), moves[0].size() * sizeof(Real)), 0);
+  // Not vacuous: XSPH moved the nodes differently from their own velocities.
+  const auto u = spsph::test::to_host(nodes.velocity);
+  Real largest = 0;
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    largest = std::max(largest, std::abs(moves[0][2 * i] - 0.01 * u(i, 0)));
+  EXPECT_GT(largest, 1e-4);
+  // Without values the cache keeps none, so a stale W can never be read.
+  spsph::update_pair_kernel_cache(Exec(), list, nodes.position, nodes.position, w, cache);
+  EXPECT_EQ(cache.w.extent(0), 0u);
 }
 
 TEST(StandardSphSolver, ContinuityDensityFollowsUniformExpansion) {

@@ -8,24 +8,31 @@
 
 #include <spsph/core/Types.hpp>
 #include <spsph/kernels/NeighbourList.hpp>
+#include <spsph/kernels/ParticleViews.hpp>
 #include <spsph/kernels/ShepardInterpolation.hpp>
 
 namespace spsph {
 
 /// Adds this step's move to `displacement` (the accumulated displacement since t = 0) and, when
 /// `move_particles`, to `position`. Small-displacement cases keep positions fixed but still report
-/// displacements. `step_scratch` holds the moves so that XSPH reads unmoved neighbours.
+/// displacements. `step_scratch` holds the moves so that XSPH reads unmoved neighbours, and
+/// `volume_scratch` the sources' V_j = m_j / rho_j of XSPH (once per particle, not once per pair: the
+/// same quotient, so the same bits). `kernel_values`: W_ij of `list` at these positions (a
+/// PairKernelCache filled with values), or empty to evaluate the kernel here; either gives the same
+/// bits.
 template <class ExecSpace, int Dim, class MemorySpace, class Kernel>
-void update_positions(const ExecSpace& exec, const NeighbourList<MemorySpace>& list,
-                      const VectorField<Dim, MemorySpace>& position,
-                      const nondeduced_t<VectorField<Dim, MemorySpace>>& velocity_new,
-                      const nondeduced_t<VectorField<Dim, MemorySpace>>& velocity_old,
-                      const nondeduced_t<ScalarField<MemorySpace>>& mass,
-                      const nondeduced_t<ScalarField<MemorySpace>>& density, const Kernel& kernel, Real dt,
-                      Real xsph_epsilon, bool move_particles,
-                      const nondeduced_t<VectorField<Dim, MemorySpace>>& displacement,
-                      const nondeduced_t<VectorField<Dim, MemorySpace>>& step_scratch) {
+void update_positions(
+    const ExecSpace& exec, const NeighbourList<MemorySpace>& list,
+    const Kokkos::View<Real*, MemorySpace>& kernel_values, const VectorField<Dim, MemorySpace>& position,
+    const nondeduced_t<VectorField<Dim, MemorySpace>>& velocity_new,
+    const nondeduced_t<VectorField<Dim, MemorySpace>>& velocity_old, const nondeduced_t<ScalarField<MemorySpace>>& mass,
+    const nondeduced_t<ScalarField<MemorySpace>>& density, const Kernel& kernel, Real dt, Real xsph_epsilon,
+    bool move_particles, const nondeduced_t<VectorField<Dim, MemorySpace>>& displacement,
+    const nondeduced_t<VectorField<Dim, MemorySpace>>& step_scratch, ParticleVolumes<MemorySpace>& volume_scratch) {
   const std::size_t n = position.extent(0);
+  if (xsph_epsilon > 0) update_particle_volumes(exec, mass, density, volume_scratch);
+  const auto volume = volume_scratch.volume;
+  const bool cached = kernel_values.extent(0) >= list.num_pairs();
   Kokkos::parallel_for(
       "spsph::position_update", Kokkos::RangePolicy<ExecSpace>(exec, 0, n), KOKKOS_LAMBDA(const int i) {
         Real v[Dim];
@@ -33,7 +40,8 @@ void update_positions(const ExecSpace& exec, const NeighbourList<MemorySpace>& l
           for (int d = 0; d < Dim; ++d) v[d] = velocity_new(i, d);
           for (int k = list.begin(i); k < list.end(i); ++k) {
             const int j = list.neighbour(k);
-            const Real w = mass(j) / density(j) * kernel.value(pair_geometry<Dim>(position, i, position, j).r);
+            const Real wij = cached ? kernel_values(k) : kernel.value(pair_geometry<Dim>(position, i, position, j).r);
+            const Real w = volume(j) * wij;
             for (int d = 0; d < Dim; ++d) v[d] += xsph_epsilon * w * (velocity_new(j, d) - velocity_new(i, d));
           }
         } else {

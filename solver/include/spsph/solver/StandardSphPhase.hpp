@@ -151,8 +151,9 @@ class StandardSphPhase : public PhaseOutput<Dim, typename ExecSpace::memory_spac
 
   /// The once-per-step move (Eqs. (4.113)-(4.115)), the list refresh, and particle shifting.
   void end_step(Real dt, long /*step*/) {
-    update_positions(exec_, list_, nodes_.position, nodes_.velocity, u_old_, nodes_.mass, nodes_.density, kernel_, dt,
-                     settings_.xsph_epsilon, settings_.update_positions, displacement_, displacement_scratch_);
+    update_positions(exec_, list_, pairs_.w, nodes_.position, nodes_.velocity, u_old_, nodes_.mass, nodes_.density,
+                     kernel_, dt, settings_.xsph_epsilon, settings_.update_positions, displacement_,
+                     displacement_scratch_, xsph_volumes_);
     if (settings_.update_positions) refresh_neighbours(false);
     if (settings_.particle_shifting) shift_and_refresh(dt);
   }
@@ -234,7 +235,8 @@ class StandardSphPhase : public PhaseOutput<Dim, typename ExecSpace::memory_spac
     }
     refresh_walls(rebuild);
     if (settings_.cache_pair_gradients)
-      update_pair_kernel_cache(exec_, list_, nodes_.position, nodes_.position, kernel_, pairs_);
+      update_pair_kernel_cache(exec_, list_, nodes_.position, nodes_.position, kernel_, pairs_,
+                               settings_.xsph_epsilon > 0);  // W for XSPH's next move
     if (settings_.cspm)
       compute_cspm_correction(exec_, list_, nodes_.position, nodes_.position, nodes_.mass, nodes_.density, kernel_,
                               cspm_);
@@ -289,8 +291,9 @@ class StandardSphPhase : public PhaseOutput<Dim, typename ExecSpace::memory_spac
   rk4::Field<Stress> stress_rk_;
   rk4::Field<Scalar> plastic_rk_, density_rk_;
   Vector u_old_, displacement_, displacement_scratch_;
-  TensorField<Dim, memory_space> cspm_;  // empty unless settings.cspm
-  FlagField<memory_space> surface_;      // particle shifting: free-surface flags, lambda, normals
+  ParticleVolumes<memory_space> xsph_volumes_;  // V = m / rho of the nodes, for XSPH
+  TensorField<Dim, memory_space> cspm_;         // empty unless settings.cspm
+  FlagField<memory_space> surface_;             // particle shifting: free-surface flags, lambda, normals
   Scalar lambda_;
   Vector normal_;
   ParticleShiftingScratch<Dim, memory_space> shift_scratch_;

@@ -383,9 +383,11 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
       if (isolated_.extent(0) != nodes_.size()) isolated_ = FlagField<memory_space>("nodes.isolated", nodes_.size());
       isolated_nodes_ = flag_nodes_without_stress_points(exec_, node_to_points_, node_phi_, isolated_);
     }
-    // AV acts between nodes, and the continuity density sums over them
-    if (settings_.av_alpha > 0 || settings_.av_beta > 0 || settings_.continuity_density)
-      update_pair_kernel_cache(exec_, node_to_nodes_, nodes_.position, nodes_.position, kernel_, node_node_pairs_);
+    // AV acts between nodes, the continuity density sums over them, and XSPH's next move reads W
+    const bool xsph = settings_.update_positions && settings_.xsph_epsilon > 0;
+    if (settings_.av_alpha > 0 || settings_.av_beta > 0 || settings_.continuity_density || xsph)
+      update_pair_kernel_cache(exec_, node_to_nodes_, nodes_.position, nodes_.position, kernel_, node_node_pairs_,
+                               xsph);
   }
 
   /// The node -> node list at the current node positions.
@@ -467,8 +469,9 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
       if (!xsph_points) apply_interpolation_weights(exec_, point_to_nodes_, point_pairs_.phi, u_old_, sp_velocity_old_);
       apply_interpolation_weights(exec_, point_to_nodes_, point_pairs_.phi, nodes_.velocity, points_.velocity);
     }
-    update_positions(exec_, node_to_nodes_, nodes_.position, nodes_.velocity, u_old_, nodes_.mass, nodes_.density,
-                     kernel_, dt, settings_.xsph_epsilon, true, displacement_, displacement_scratch_);
+    update_positions(exec_, node_to_nodes_, node_node_pairs_.w, nodes_.position, nodes_.velocity, u_old_, nodes_.mass,
+                     nodes_.density, kernel_, dt, settings_.xsph_epsilon, true, displacement_, displacement_scratch_,
+                     xsph_volumes_);
     if (xsph_points) {
       // (D) with XSPH: dx_sp = sum_j phi_sj dx_j, the nodes' XSPH moves of this step interpolated
       // with the weights of the geometry they were computed on. (Without XSPH this equals (4.113)
@@ -534,6 +537,7 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
   DummyWallPairs<Dim, memory_space> node_walls_, point_walls_;  // -> dummy pairs (inactive without walls)
   Vector point_offset_, sp_velocity_old_;
   Vector displacement_scratch_;
+  ParticleVolumes<memory_space> xsph_volumes_;  // the nodes' V = m / rho for XSPH (end-of-step density)
   long list_builds_ = 0;
   FlagField<memory_space> isolated_;  // nodes without stress-point neighbours
   Vector initial_offset_, filter_reference_;

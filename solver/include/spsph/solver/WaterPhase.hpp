@@ -162,8 +162,9 @@ class WaterPhase : public PhaseOutput<Dim, typename ExecSpace::memory_space> {
   }
 
   void end_step(Real dt, long /*step*/) {
-    update_positions(exec_, list_, nodes_.position, nodes_.velocity, u_old_, nodes_.mass, nodes_.density, kernel_, dt,
-                     settings_.xsph_epsilon, settings_.update_positions, displacement_, displacement_scratch_);
+    update_positions(exec_, list_, pairs_.w, nodes_.position, nodes_.velocity, u_old_, nodes_.mass, nodes_.density,
+                     kernel_, dt, settings_.xsph_epsilon, settings_.update_positions, displacement_,
+                     displacement_scratch_, xsph_volumes_);
     if (settings_.update_positions) refresh_neighbours(false);
   }
 
@@ -254,7 +255,8 @@ class WaterPhase : public PhaseOutput<Dim, typename ExecSpace::memory_space> {
       skin_.record(exec_, nodes_.position);
       ++list_builds_;
     }
-    update_pair_kernel_cache(exec_, list_, nodes_.position, nodes_.position, kernel_, pairs_);
+    update_pair_kernel_cache(exec_, list_, nodes_.position, nodes_.position, kernel_, pairs_,
+                             settings_.xsph_epsilon > 0);  // W for XSPH's next move
     refresh_walls(rebuild);
   }
 
@@ -285,6 +287,7 @@ class WaterPhase : public PhaseOutput<Dim, typename ExecSpace::memory_space> {
   Scalar pressure_, water_fraction_;
   Stress stress_;  // -p_w I, for output
   Vector u_old_, displacement_, displacement_scratch_;
+  ParticleVolumes<memory_space> xsph_volumes_;  // V = m / rho of the nodes, for XSPH
   // Walls
   DummyWalls<Dim, memory_space> walls_;
   DummyWallPairs<Dim, memory_space> wall_pairs_;  // water node -> dummy (list, kernel data)
