@@ -142,6 +142,28 @@ TYPED_TEST(TransposedPairsTest, TransposeHoldsTheSearchedRowsInAscendingOrder) {
   }
 }
 
+TYPED_TEST(TransposedPairsTest, BlockedAndAtomicFillsGiveTheSameList) {
+  using T = TestFixture;
+  using E = typename T::Exec;
+  const Real radius = 1.1 * typename T::Kernel(1.2 * T::dx).support_radius();
+  for (const bool jitter : {false, true}) {
+    const auto s = T::make_sets(jitter, radius);
+    std::vector<std::vector<int>> results;
+    for (const auto fill : {spsph::TransposeFill::Blocked, spsph::TransposeFill::Atomic}) {
+      spsph::NeighbourList<typename T::MS> transposed;
+      spsph::IndexField<typename T::MS> slots;
+      spsph::transpose_neighbour_list(E(), s.node_to_points, s.points.size(), transposed, slots, fill);
+      const auto off = spsph::test::to_host(transposed.offsets);
+      const auto nb = spsph::test::to_host(transposed.neighbours);
+      const auto sl = spsph::test::to_host(slots);
+      results.emplace_back(off.data(), off.data() + off.extent(0));
+      results.back().insert(results.back().end(), nb.data(), nb.data() + transposed.num_pairs());
+      results.back().insert(results.back().end(), sl.data(), sl.data() + transposed.num_pairs());
+    }
+    EXPECT_EQ(results[0], results[1]) << (jitter ? "jittered" : "lattice");
+  }
+}
+
 TYPED_TEST(TransposedPairsTest, SlotsPointAtTheSamePairInTheOtherList) {
   using T = TestFixture;
   const Real radius = 1.1 * typename T::Kernel(1.2 * T::dx).support_radius();
@@ -186,8 +208,10 @@ TYPED_TEST(TransposedPairsTest, StorageIsReusedAndSourcesOutOfRangeAreRefused) {
     ASSERT_EQ(again_slots(t), first_slots(t)) << "slot " << t;
   }
   // Fewer sources than the list names: refused, not written out of bounds.
-  EXPECT_THROW(spsph::transpose_neighbour_list(E(), s.node_to_points, s.points.size() - 1, s.transposed, s.slots),
-               std::invalid_argument);
+  for (const auto fill : {spsph::TransposeFill::Blocked, spsph::TransposeFill::Atomic})
+    EXPECT_THROW(
+        spsph::transpose_neighbour_list(E(), s.node_to_points, s.points.size() - 1, s.transposed, s.slots, fill),
+        std::invalid_argument);
 }
 
 TYPED_TEST(TransposedPairsTest, BothWaysRefreshIsBitwiseTheTwoSeparateRefreshes) {

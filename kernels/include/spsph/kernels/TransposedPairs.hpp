@@ -8,24 +8,149 @@
 // (refresh_transfer_pairs_both_ways, StressParticleStage.hpp).
 //
 // The transposed rows list their sources in ascending index (not in the order a cell grid would
-// visit them). The fill scatters with atomic cursors, whose order depends on scheduling, so every
-// row is then sorted (as CellGrid sorts its cells): the result is unique for any thread count.
+// visit them), so the result is unique: the same for any thread count and either way of filling it.
+//   Blocked (host memory): the targets are cut into one contiguous block per thread; each block counts
+//     its pairs per source, and then writes them at cursors that start after the earlier blocks'. No
+//     atomics and no sort: locked instructions cost some 20 cycles each on a CPU, and the atomic fill
+//     below took 1.4 ms per rebuild of a 10,000-stress-point collapse (bench/README.md).
+//   Atomic (device memory): atomic counts and cursors, whose order depends on scheduling, then every
+//     row sorted (as CellGrid sorts its cells).
 
 #include <spsph/core/Types.hpp>
 #include <spsph/kernels/CellGrid.hpp>
 #include <spsph/kernels/NeighbourList.hpp>
 
+#include <algorithm>
 #include <cstddef>
 #include <stdexcept>
 
 namespace spsph {
 
+enum class TransposeFill {
+  Automatic,  // Blocked where the list lives in host memory, Atomic elsewhere
+  Blocked,
+  Atomic,
+};
+
+namespace detail {
+
+/// transpose_neighbour_list by atomic counts and cursors, then sorted rows.
+template <class ExecSpace, class MemorySpace>
+int transpose_by_atomics(const ExecSpace& exec, const NeighbourList<MemorySpace>& list, int sources,
+                         const IndexField<MemorySpace>& offsets, const IndexField<MemorySpace>& entries,
+                         const IndexField<MemorySpace>& slot) {
+  IndexField<MemorySpace> cursor("spsph::transpose_cursor", sources);
+  int out_of_range = 0;
+  // 1. Pairs per source, one slot to the right for the scan (atomic integer counts: exact).
+  Kokkos::parallel_reduce(
+      "spsph::transpose_count", Kokkos::RangePolicy<ExecSpace>(exec, 0, list.num_targets()),
+      KOKKOS_LAMBDA(const int i, int& bad) {
+        for (int k = list.begin(i); k < list.end(i); ++k) {
+          const int j = list.neighbour(k);
+          if (j < 0 || j >= sources)
+            ++bad;
+          else
+            Kokkos::atomic_fetch_add(&offsets(j + 1), 1);
+        }
+      },
+      out_of_range);
+  if (out_of_range > 0) return out_of_range;
+  Kokkos::parallel_scan(
+      "spsph::transpose_offsets", Kokkos::RangePolicy<ExecSpace>(exec, 1, sources + 1),
+      KOKKOS_LAMBDA(const int c, int& running, const bool final) {
+        running += offsets(c);
+        if (final) offsets(c) = running;
+      });
+  // 2. Each pair's index k into its source's row (in scheduling order) ...
+  Kokkos::parallel_for(
+      "spsph::transpose_fill", Kokkos::RangePolicy<ExecSpace>(exec, 0, list.num_targets()), KOKKOS_LAMBDA(const int i) {
+        for (int k = list.begin(i); k < list.end(i); ++k) {
+          const int j = list.neighbour(k);
+          entries(offsets(j) + Kokkos::atomic_fetch_add(&cursor(j), 1)) = k;
+        }
+      });
+  // 3. ... sorted: ascending k is ascending target i, the rows of `list` being in target order. The
+  // sorted position of k is its slot.
+  Kokkos::parallel_for(
+      "spsph::transpose_sort_rows", Kokkos::RangePolicy<ExecSpace>(exec, 0, sources), KOKKOS_LAMBDA(const int j) {
+        detail::sort_slice(entries, offsets(j), offsets(j + 1));
+        for (int t = offsets(j); t < offsets(j + 1); ++t) slot(entries(t)) = t;
+      });
+  // 4. The entries become the targets of `list`: the sources of the transposed rows.
+  Kokkos::parallel_for(
+      "spsph::transpose_sources", Kokkos::RangePolicy<ExecSpace>(exec, 0, list.num_targets()),
+      KOKKOS_LAMBDA(const int i) {
+        for (int k = list.begin(i); k < list.end(i); ++k) entries(slot(k)) = i;
+      });
+  return 0;
+}
+
+/// transpose_neighbour_list by blocks of targets, each counted and filled by one thread in order.
+template <class ExecSpace, class MemorySpace>
+int transpose_by_blocks(const ExecSpace& exec, const NeighbourList<MemorySpace>& list, int sources,
+                        const IndexField<MemorySpace>& offsets, const IndexField<MemorySpace>& entries,
+                        const IndexField<MemorySpace>& slot) {
+  const long targets = static_cast<long>(list.num_targets());
+  const int blocks =
+      static_cast<int>(std::max(1L, std::min<long>({static_cast<long>(exec.concurrency()), 64L, targets})));
+  // cursor(b, j): block b's pairs with source j, then where block b writes its next one in row j.
+  Kokkos::View<int**, Kokkos::LayoutRight, MemorySpace> cursor("spsph::transpose_block_cursor", blocks, sources);
+  // Block b holds the targets [targets * b / blocks, targets * (b + 1) / blocks).
+  int out_of_range = 0;
+  Kokkos::parallel_reduce(
+      "spsph::transpose_count_blocks", Kokkos::RangePolicy<ExecSpace>(exec, 0, blocks),
+      KOKKOS_LAMBDA(const int b, int& bad) {
+        for (int i = static_cast<int>(targets * b / blocks); i < static_cast<int>(targets * (b + 1) / blocks); ++i)
+          for (int k = list.begin(i); k < list.end(i); ++k) {
+            const int j = list.neighbour(k);
+            if (j < 0 || j >= sources)
+              ++bad;
+            else
+              ++cursor(b, j);
+          }
+      },
+      out_of_range);
+  if (out_of_range > 0) return out_of_range;
+  // Row lengths (one slot to the right for the scan), and each block's start within its rows.
+  Kokkos::parallel_for(
+      "spsph::transpose_block_starts", Kokkos::RangePolicy<ExecSpace>(exec, 0, sources), KOKKOS_LAMBDA(const int j) {
+        int running = 0;
+        for (int b = 0; b < blocks; ++b) {
+          const int count = cursor(b, j);
+          cursor(b, j) = running;
+          running += count;
+        }
+        offsets(j + 1) = running;
+      });
+  Kokkos::parallel_scan(
+      "spsph::transpose_offsets", Kokkos::RangePolicy<ExecSpace>(exec, 1, sources + 1),
+      KOKKOS_LAMBDA(const int c, int& running, const bool final) {
+        running += offsets(c);
+        if (final) offsets(c) = running;
+      });
+  Kokkos::parallel_for(
+      "spsph::transpose_fill_blocks", Kokkos::RangePolicy<ExecSpace>(exec, 0, blocks), KOKKOS_LAMBDA(const int b) {
+        for (int i = static_cast<int>(targets * b / blocks); i < static_cast<int>(targets * (b + 1) / blocks); ++i)
+          for (int k = list.begin(i); k < list.end(i); ++k) {
+            const int j = list.neighbour(k);
+            const int t = offsets(j) + cursor(b, j)++;
+            entries(t) = i;
+            slot(k) = t;
+          }
+      });
+  return 0;
+}
+
+}  // namespace detail
+
 /// `transposed` = the transpose of `list` (whose sources are indices in [0, num_sources)): row j
 /// holds every target i of `list` that lists j, in ascending i; and slots(k) = the index in
 /// `transposed` of pair k of `list`. Storage of `transposed` and `slots` is reused when large enough.
+/// Both fills give the same result (TestTransposedPairs); `fill` picks one for a test.
 template <class ExecSpace, class MemorySpace>
 void transpose_neighbour_list(const ExecSpace& exec, const NeighbourList<MemorySpace>& list, std::size_t num_sources,
-                              NeighbourList<MemorySpace>& transposed, IndexField<MemorySpace>& slots) {
+                              NeighbourList<MemorySpace>& transposed, IndexField<MemorySpace>& slots,
+                              TransposeFill fill = TransposeFill::Automatic) {
   const std::size_t pairs = list.num_pairs();
   transposed.radius = list.radius;
   transposed.pairs = pairs;
@@ -43,55 +168,17 @@ void transpose_neighbour_list(const ExecSpace& exec, const NeighbourList<MemoryS
     slots = IndexField<MemorySpace>(Kokkos::view_alloc("spsph::transposed_pair_slots", Kokkos::WithoutInitializing),
                                     pairs + pairs / 4);
   }
-  IndexField<MemorySpace> cursor("spsph::transpose_cursor", num_sources);
-  const auto offsets = transposed.offsets;
-  const auto entries = transposed.neighbours;
-  const auto slot = slots;
+  if (fill == TransposeFill::Automatic)
+    fill = Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemorySpace>::accessible ? TransposeFill::Blocked
+                                                                                  : TransposeFill::Atomic;
   const int sources = static_cast<int>(num_sources);
-  int out_of_range = 0;
-  // 1. Pairs per source, one slot to the right for the scan (atomic integer counts: exact).
-  Kokkos::parallel_reduce(
-      "spsph::transpose_count", Kokkos::RangePolicy<ExecSpace>(exec, 0, list.num_targets()),
-      KOKKOS_LAMBDA(const int i, int& bad) {
-        for (int k = list.begin(i); k < list.end(i); ++k) {
-          const int j = list.neighbour(k);
-          if (j < 0 || j >= sources)
-            ++bad;
-          else
-            Kokkos::atomic_fetch_add(&offsets(j + 1), 1);
-        }
-      },
-      out_of_range);
+  const int out_of_range =
+      fill == TransposeFill::Blocked
+          ? detail::transpose_by_blocks(exec, list, sources, transposed.offsets, transposed.neighbours, slots)
+          : detail::transpose_by_atomics(exec, list, sources, transposed.offsets, transposed.neighbours, slots);
+  exec.fence();
   if (out_of_range > 0)
     throw std::invalid_argument("transpose_neighbour_list: the list has sources outside [0, num_sources)");
-  Kokkos::parallel_scan(
-      "spsph::transpose_offsets", Kokkos::RangePolicy<ExecSpace>(exec, 1, num_sources + 1),
-      KOKKOS_LAMBDA(const int c, int& running, const bool final) {
-        running += offsets(c);
-        if (final) offsets(c) = running;
-      });
-  // 2. Each pair's index k into its source's row (in scheduling order) ...
-  Kokkos::parallel_for(
-      "spsph::transpose_fill", Kokkos::RangePolicy<ExecSpace>(exec, 0, list.num_targets()), KOKKOS_LAMBDA(const int i) {
-        for (int k = list.begin(i); k < list.end(i); ++k) {
-          const int j = list.neighbour(k);
-          entries(offsets(j) + Kokkos::atomic_fetch_add(&cursor(j), 1)) = k;
-        }
-      });
-  // 3. ... sorted: ascending k is ascending target i, the rows of `list` being in target order. The
-  // sorted position of k is its slot.
-  Kokkos::parallel_for(
-      "spsph::transpose_sort_rows", Kokkos::RangePolicy<ExecSpace>(exec, 0, num_sources), KOKKOS_LAMBDA(const int j) {
-        detail::sort_slice(entries, offsets(j), offsets(j + 1));
-        for (int t = offsets(j); t < offsets(j + 1); ++t) slot(entries(t)) = t;
-      });
-  // 4. The entries become the targets of `list`: the sources of the transposed rows.
-  Kokkos::parallel_for(
-      "spsph::transpose_sources", Kokkos::RangePolicy<ExecSpace>(exec, 0, list.num_targets()),
-      KOKKOS_LAMBDA(const int i) {
-        for (int k = list.begin(i); k < list.end(i); ++k) entries(slot(k)) = i;
-      });
-  exec.fence();
 }
 
 }  // namespace spsph
