@@ -13,6 +13,7 @@
 #include <spsph/core/Math.hpp>
 #include <spsph/core/Types.hpp>
 #include <spsph/kernels/BoundingBox.hpp>
+#include <spsph/kernels/RowOffsets.hpp>
 
 #include <cmath>
 #include <cstddef>
@@ -207,12 +208,7 @@ CellGrid<Dim, MemorySpace> build_cell_grid(const ExecSpace& exec, const VectorFi
         Kokkos::atomic_fetch_add(&offsets(flat + 1), 1);
       });
   // 2. Inclusive scan of the shifted counts = exclusive offsets.
-  Kokkos::parallel_scan(
-      "spsph::bin_offsets", Kokkos::RangePolicy<ExecSpace>(exec, 1, ncells + 1),
-      KOKKOS_LAMBDA(const int c, int& running, const bool final) {
-        running += offsets(c);
-        if (final) offsets(c) = running;
-      });
+  shifted_counts_to_offsets(exec, "spsph::bin_offsets", offsets, ncells);
   // 3. Fill (order within a cell depends on scheduling here) ...
   Kokkos::parallel_for(
       "spsph::bin_fill", Kokkos::RangePolicy<ExecSpace>(exec, 0, n), KOKKOS_LAMBDA(const std::size_t i) {

@@ -9,6 +9,7 @@
 
 #include <spsph/core/Types.hpp>
 #include <spsph/kernels/CellGrid.hpp>
+#include <spsph/kernels/RowOffsets.hpp>
 
 #include <cstddef>
 #include <stdexcept>
@@ -94,14 +95,7 @@ void update_neighbour_list(const ExecSpace& exec, NeighbourList<MemorySpace>& li
         if (i == 0) offsets(0) = 0;
         offsets(i + 1) = count;
       });
-  int total = 0;
-  Kokkos::parallel_scan(
-      "spsph::neighbour_offsets", Kokkos::RangePolicy<ExecSpace>(exec, 1, n + 1),
-      KOKKOS_LAMBDA(const std::size_t c, int& running, const bool final) {
-        running += offsets(c);
-        if (final) offsets(c) = running;
-      },
-      total);
+  const int total = shifted_counts_to_offsets(exec, "spsph::neighbour_offsets", offsets, n);
   list.pairs = static_cast<std::size_t>(total);
   if (list.capacity() < list.pairs) {
     const std::size_t grown = list.capacity() == 0 ? list.pairs : list.pairs + list.pairs / 4;

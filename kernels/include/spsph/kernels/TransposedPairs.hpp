@@ -19,6 +19,7 @@
 #include <spsph/core/Types.hpp>
 #include <spsph/kernels/CellGrid.hpp>
 #include <spsph/kernels/NeighbourList.hpp>
+#include <spsph/kernels/RowOffsets.hpp>
 
 #include <algorithm>
 #include <cstddef>
@@ -55,12 +56,7 @@ int transpose_by_atomics(const ExecSpace& exec, const NeighbourList<MemorySpace>
       },
       out_of_range);
   if (out_of_range > 0) return out_of_range;
-  Kokkos::parallel_scan(
-      "spsph::transpose_offsets", Kokkos::RangePolicy<ExecSpace>(exec, 1, sources + 1),
-      KOKKOS_LAMBDA(const int c, int& running, const bool final) {
-        running += offsets(c);
-        if (final) offsets(c) = running;
-      });
+  shifted_counts_to_offsets(exec, "spsph::transpose_offsets", offsets, sources);
   // 2. Each pair's index k into its source's row (in scheduling order) ...
   Kokkos::parallel_for(
       "spsph::transpose_fill", Kokkos::RangePolicy<ExecSpace>(exec, 0, list.num_targets()), KOKKOS_LAMBDA(const int i) {
@@ -122,12 +118,7 @@ int transpose_by_blocks(const ExecSpace& exec, const NeighbourList<MemorySpace>&
         }
         offsets(j + 1) = running;
       });
-  Kokkos::parallel_scan(
-      "spsph::transpose_offsets", Kokkos::RangePolicy<ExecSpace>(exec, 1, sources + 1),
-      KOKKOS_LAMBDA(const int c, int& running, const bool final) {
-        running += offsets(c);
-        if (final) offsets(c) = running;
-      });
+  shifted_counts_to_offsets(exec, "spsph::transpose_offsets", offsets, sources);
   Kokkos::parallel_for(
       "spsph::transpose_fill_blocks", Kokkos::RangePolicy<ExecSpace>(exec, 0, blocks), KOKKOS_LAMBDA(const int b) {
         for (int i = static_cast<int>(targets * b / blocks); i < static_cast<int>(targets * (b + 1) / blocks); ++i)
