@@ -195,6 +195,49 @@ TYPED_TEST(NeighbourListTest, UpdatingReusesStorageAndStaysExact) {
   EXPECT_EQ(list.capacity(), capacity);
 }
 
+// The host's one-pass search and the count-and-fill search give the same list, entry for entry
+// (the rows in the grid's visiting order), through storage reuse and growth as well; off the host
+// only count-and-fill exists, and asking for blocks is refused.
+TYPED_TEST(NeighbourListTest, BothSearchesGiveTheSameListInTheSameOrder) {
+  constexpr int Dim = TestFixture::D;
+  using Mem = typename TestFixture::MS;
+  using ExecSpace = typename TestFixture::Exec;
+  auto x = spsph::test::random_points<Dim, Mem>(900, 0.0, 1.0, 23);
+  auto sources = spsph::test::random_points<Dim, Mem>(600, -0.1, 1.2, 29);
+  const Real radius = 0.13;
+  spsph::NeighbourList<Mem> by_blocks, by_count;
+  for (const Real squeeze : {1.0, 0.6, 1.0}) {  // the dense middle set makes both lists grow
+    auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), x);
+    for (std::size_t i = 0; i < h.extent(0); ++i)
+      for (int d = 0; d < Dim; ++d) h(i, d) *= squeeze;
+    auto xs = spsph::VectorField<Dim, Mem>("squeezed", h.extent(0));
+    Kokkos::deep_copy(xs, h);
+    for (const bool self : {true, false}) {
+      const auto& binned = self ? xs : sources;
+      const auto grid = spsph::build_cell_grid(ExecSpace(), binned, radius);
+      const auto pairs = self ? SelfPairs::Exclude : SelfPairs::Include;
+      spsph::update_neighbour_list(ExecSpace(), by_count, xs, grid, radius, pairs,
+                                   spsph::NeighbourSearch::CountAndFill);
+      if constexpr (spsph::runs_on_host<ExecSpace>()) {
+        spsph::update_neighbour_list(ExecSpace(), by_blocks, xs, grid, radius, pairs, spsph::NeighbourSearch::Blocks);
+      } else {
+        spsph::update_neighbour_list(ExecSpace(), by_blocks, xs, grid, radius, pairs);
+        EXPECT_THROW(spsph::update_neighbour_list(ExecSpace(), by_blocks, xs, grid, radius, pairs,
+                                                  spsph::NeighbourSearch::Blocks),
+                     std::invalid_argument);
+      }
+      ASSERT_EQ(by_blocks.num_pairs(), by_count.num_pairs());
+      EXPECT_GT(by_count.num_pairs(), h.extent(0)) << "too sparse to mean anything";
+      const auto offsets_a = spsph::test::to_host(by_blocks.offsets),
+                 offsets_b = spsph::test::to_host(by_count.offsets);
+      const auto entries_a = spsph::test::to_host(by_blocks.neighbours),
+                 entries_b = spsph::test::to_host(by_count.neighbours);
+      for (std::size_t i = 0; i < offsets_a.extent(0); ++i) ASSERT_EQ(offsets_a(i), offsets_b(i)) << "offset " << i;
+      for (std::size_t k = 0; k < by_count.num_pairs(); ++k) ASSERT_EQ(entries_a(k), entries_b(k)) << "entry " << k;
+    }
+  }
+}
+
 TEST(NeighbourList, ExcludingSelfNeedsTheSameSet) {
   spsph::VectorField<2, Kokkos::HostSpace> a("a", 5), b("b", 5);
   const auto grid = spsph::build_cell_grid(Kokkos::DefaultHostExecutionSpace(), b, 1.0);

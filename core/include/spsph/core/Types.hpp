@@ -26,6 +26,14 @@ using DefaultExecSpace = Kokkos::DefaultExecutionSpace;
 #endif
 using DefaultMemorySpace = DefaultExecSpace::memory_space;
 
+/// Whether ExecSpace's threads run on the host (Serial, OpenMP), where kernels may choose
+/// CPU-friendly forms (blocked fills without atomics, growable buffers); false on a GPU, also for
+/// memory the host can reach (CUDA UVM).
+template <class ExecSpace>
+constexpr bool runs_on_host() {
+  return Kokkos::SpaceAccessibility<ExecSpace, Kokkos::HostSpace>::accessible;
+}
+
 /// Per-particle fields in structure-of-arrays layout: component d of particle i is field(i, d) and
 /// LayoutLeft keeps all x components contiguous, then all y components, ...
 template <class MemorySpace>

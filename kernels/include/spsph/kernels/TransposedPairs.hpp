@@ -9,11 +9,11 @@
 //
 // The transposed rows list their sources in ascending index (not in the order a cell grid would
 // visit them), so the result is unique: the same for any thread count and either way of filling it.
-//   Blocked (host memory): the targets are cut into one contiguous block per thread; each block counts
+//   Blocked (host threads): the targets are cut into one contiguous block per thread; each block counts
 //     its pairs per source, and then writes them at cursors that start after the earlier blocks'. No
 //     atomics and no sort: locked instructions cost some 20 cycles each on a CPU, and the atomic fill
 //     below took 1.4 ms per rebuild of a 10,000-stress-point collapse (bench/README.md).
-//   Atomic (device memory): atomic counts and cursors, whose order depends on scheduling, then every
+//   Atomic (GPU threads): atomic counts and cursors, whose order depends on scheduling, then every
 //     row sorted (as CellGrid sorts its cells).
 
 #include <spsph/core/Types.hpp>
@@ -28,7 +28,7 @@
 namespace spsph {
 
 enum class TransposeFill {
-  Automatic,  // Blocked where the list lives in host memory, Atomic elsewhere
+  Automatic,  // Blocked on host threads, Atomic elsewhere
   Blocked,
   Atomic,
 };
@@ -160,8 +160,7 @@ void transpose_neighbour_list(const ExecSpace& exec, const NeighbourList<MemoryS
                                     pairs + pairs / 4);
   }
   if (fill == TransposeFill::Automatic)
-    fill = Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemorySpace>::accessible ? TransposeFill::Blocked
-                                                                                  : TransposeFill::Atomic;
+    fill = runs_on_host<ExecSpace>() ? TransposeFill::Blocked : TransposeFill::Atomic;
   const int sources = static_cast<int>(num_sources);
   const int out_of_range =
       fill == TransposeFill::Blocked
