@@ -202,7 +202,7 @@ TYPED_TEST(NeighbourListTest, BothSearchesGiveTheSameListInTheSameOrder) {
   constexpr int Dim = TestFixture::D;
   using Mem = typename TestFixture::MS;
   using ExecSpace = typename TestFixture::Exec;
-  auto x = spsph::test::random_points<Dim, Mem>(900, 0.0, 1.0, 23);
+  auto x = spsph::test::random_points<Dim, Mem>(997, 0.0, 1.0, 23);  // prime: uneven blocks
   auto sources = spsph::test::random_points<Dim, Mem>(600, -0.1, 1.2, 29);
   const Real radius = 0.13;
   spsph::NeighbourList<Mem> by_blocks, by_count;
@@ -232,8 +232,36 @@ TYPED_TEST(NeighbourListTest, BothSearchesGiveTheSameListInTheSameOrder) {
                  offsets_b = spsph::test::to_host(by_count.offsets);
       const auto entries_a = spsph::test::to_host(by_blocks.neighbours),
                  entries_b = spsph::test::to_host(by_count.neighbours);
+      ASSERT_EQ(offsets_a.extent(0), offsets_b.extent(0));
       for (std::size_t i = 0; i < offsets_a.extent(0); ++i) ASSERT_EQ(offsets_a(i), offsets_b(i)) << "offset " << i;
       for (std::size_t k = 0; k < by_count.num_pairs(); ++k) ASSERT_EQ(entries_a(k), entries_b(k)) << "entry " << k;
+    }
+  }
+}
+
+// The blocked search for any number of blocks (1, 2, 7, 64: more blocks than threads, uneven
+// blocks, blocks of one target) and for fewer targets than blocks, against count-and-fill.
+TEST(NeighbourList, BlockedSearchIsCountAndFillForAnyBlockCount) {
+  using Host = Kokkos::DefaultHostExecutionSpace;
+  using Mem = Host::memory_space;
+  for (const std::size_t n : {997ul, 5ul, 1ul, 0ul}) {
+    const auto x = spsph::test::random_points<2, Mem>(n, 0.0, 1.0, 31);
+    const Real radius = n > 10 ? 0.08 : 2.0;
+    const auto grid = spsph::build_cell_grid(Host(), x, radius);
+    spsph::NeighbourList<Mem> expected;
+    spsph::update_neighbour_list(Host(), expected, x, grid, radius, SelfPairs::Exclude,
+                                 spsph::NeighbourSearch::CountAndFill);
+    for (const int blocks : {1, 2, 7, 64}) {
+      spsph::NeighbourList<Mem> list;
+      list.offsets = spsph::IndexField<Mem>("offsets", n + 1);
+      spsph::detail::search_by_blocks(Host(), list, x, grid, radius * radius, true, blocks);
+      ASSERT_EQ(list.num_pairs(), expected.num_pairs()) << n << " targets, " << blocks << " blocks";
+      for (std::size_t i = 0; i <= n; ++i) ASSERT_EQ(list.offsets(i), expected.offsets(i)) << "offset " << i;
+      for (std::size_t k = 0; k < expected.num_pairs(); ++k)
+        ASSERT_EQ(list.neighbours(k), expected.neighbours(k)) << "entry " << k << ", " << blocks << " blocks";
+    }
+    if (n == 997) {
+      EXPECT_GT(expected.num_pairs(), 4 * n) << "too sparse to mean anything";
     }
   }
 }

@@ -14,6 +14,8 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
+#include <exception>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -115,36 +117,45 @@ void search_by_count_and_fill(const ExecSpace& exec, NeighbourList<MemorySpace>&
       });
 }
 
-/// Host threads: one grid search. The targets are cut into one contiguous block per thread; each
-/// block appends its rows, in target order, to a buffer of its own, and after the scan of the row
-/// counts the buffers are copied into place. The same list as search_by_count_and_fill (each row in
-/// the grid's visiting order), for half the distance tests.
+/// Host threads: one grid search. The targets are cut into contiguous blocks, one per thread (at
+/// most 64; `block_count` > 0 sets the number, for tests); each block appends its rows, in target
+/// order, to a buffer of its own, and after the scan of the row counts the buffers are copied into
+/// place. The same list as search_by_count_and_fill (each row in the grid's visiting order), for
+/// half the distance tests. A failed allocation in a block is rethrown here, after the loop.
 template <class ExecSpace, int Dim, class MemorySpace>
 void search_by_blocks(const ExecSpace& exec, NeighbourList<MemorySpace>& list,
                       const VectorField<Dim, MemorySpace>& targets, const CellGrid<Dim, MemorySpace>& grid,
-                      Real radius2, bool skip_self) {
-  const long n = static_cast<long>(targets.extent(0));
-  const int blocks = static_cast<int>(std::max(1L, std::min<long>({static_cast<long>(exec.concurrency()), 64L, n})));
-  // Each buffer starts at its share of the previous build's pairs (+ 25 %): no regrowth in a
-  // solver's rebuilds, where the count changes little.
+                      Real radius2, bool skip_self, int block_count = 0) {
+  const std::int64_t n = static_cast<std::int64_t>(targets.extent(0));
+  const std::int64_t wanted = block_count > 0 ? block_count : std::min<std::int64_t>(exec.concurrency(), 64);
+  const int blocks = static_cast<int>(std::max<std::int64_t>(1, std::min(wanted, n)));
+  // Each buffer starts at its share of the previous build's pairs (+ 25 %), so that a solver's
+  // rebuilds, whose pair count changes little, rarely regrow one.
   const std::size_t expected = (list.pairs + list.pairs / 4) / static_cast<std::size_t>(blocks) + 64;
   std::vector<std::vector<int>> found(static_cast<std::size_t>(blocks));
+  std::vector<std::exception_ptr> failed(static_cast<std::size_t>(blocks));
   const auto offsets = list.offsets;
   Kokkos::parallel_for("spsph::neighbour_search_blocks", Kokkos::RangePolicy<ExecSpace>(exec, 0, blocks),
                        [&](const int b) {
-                         std::vector<int>& rows = found[static_cast<std::size_t>(b)];
-                         rows.reserve(expected);
-                         for (long i = n * b / blocks; i < n * (b + 1) / blocks; ++i) {
-                           Vec<Dim> xi;
-                           for (int d = 0; d < Dim; ++d) xi[d] = targets(i, d);
-                           const std::size_t row_start = rows.size();
-                           grid.for_each_within(xi, radius2, [&](const int j, const Vec<Dim>&, const Real) {
-                             if (!(skip_self && j == static_cast<int>(i))) rows.push_back(j);
-                           });
-                           offsets(i + 1) = static_cast<int>(rows.size() - row_start);
+                         try {  // an exception must not leave an OpenMP thread (std::terminate)
+                           std::vector<int>& rows = found[static_cast<std::size_t>(b)];
+                           rows.reserve(expected);
+                           for (std::int64_t i = n * b / blocks; i < n * (b + 1) / blocks; ++i) {
+                             Vec<Dim> xi;
+                             for (int d = 0; d < Dim; ++d) xi[d] = targets(i, d);
+                             const std::size_t row_start = rows.size();
+                             grid.for_each_within(xi, radius2, [&](const int j, const Vec<Dim>&, const Real) {
+                               if (!(skip_self && j == static_cast<int>(i))) rows.push_back(j);
+                             });
+                             offsets(i + 1) = static_cast<int>(rows.size() - row_start);
+                           }
+                         } catch (...) {
+                           failed[static_cast<std::size_t>(b)] = std::current_exception();
                          }
                        });
   exec.fence();
+  for (const auto& error : failed)
+    if (error) std::rethrow_exception(error);
   offsets(0) = 0;
   list.pairs =
       static_cast<std::size_t>(shifted_counts_to_offsets(exec, "spsph::neighbour_offsets", offsets, targets.extent(0)));
@@ -155,6 +166,7 @@ void search_by_blocks(const ExecSpace& exec, NeighbourList<MemorySpace>& list,
                          const std::vector<int>& rows = found[static_cast<std::size_t>(b)];
                          std::copy(rows.begin(), rows.end(), neighbours + offsets(n * b / blocks));
                        });
+  exec.fence();  // before the buffers go out of scope
 }
 
 }  // namespace detail
