@@ -11,6 +11,7 @@
 #include <spsph/core/Types.hpp>
 #include <spsph/kernels/CellGrid.hpp>
 #include <spsph/kernels/RowOffsets.hpp>
+#include <spsph/kernels/TargetBlocks.hpp>
 
 #include <algorithm>
 #include <cstddef>
@@ -126,9 +127,8 @@ template <class ExecSpace, int Dim, class MemorySpace>
 void search_by_blocks(const ExecSpace& exec, NeighbourList<MemorySpace>& list,
                       const VectorField<Dim, MemorySpace>& targets, const CellGrid<Dim, MemorySpace>& grid,
                       Real radius2, bool skip_self, int block_count = 0) {
-  const std::int64_t n = static_cast<std::int64_t>(targets.extent(0));
-  const std::int64_t wanted = block_count > 0 ? block_count : std::min<std::int64_t>(exec.concurrency(), 64);
-  const int blocks = static_cast<int>(std::max<std::int64_t>(1, std::min(wanted, n)));
+  const TargetBlocks split = target_blocks(exec, static_cast<std::int64_t>(targets.extent(0)), block_count);
+  const int blocks = split.count;
   // Each buffer starts at its share of the previous build's pairs (+ 25 %), so that a solver's
   // rebuilds, whose pair count changes little, rarely regrow one.
   const std::size_t expected = (list.pairs + list.pairs / 4) / static_cast<std::size_t>(blocks) + 64;
@@ -140,7 +140,7 @@ void search_by_blocks(const ExecSpace& exec, NeighbourList<MemorySpace>& list,
                          try {  // an exception must not leave an OpenMP thread (std::terminate)
                            std::vector<int>& rows = found[static_cast<std::size_t>(b)];
                            rows.reserve(expected);
-                           for (std::int64_t i = n * b / blocks; i < n * (b + 1) / blocks; ++i) {
+                           for (std::int64_t i = split.begin(b); i < split.end(b); ++i) {
                              Vec<Dim> xi;
                              for (int d = 0; d < Dim; ++d) xi[d] = targets(i, d);
                              const std::size_t row_start = rows.size();
@@ -164,7 +164,7 @@ void search_by_blocks(const ExecSpace& exec, NeighbourList<MemorySpace>& list,
   Kokkos::parallel_for("spsph::neighbour_copy_blocks", Kokkos::RangePolicy<ExecSpace>(exec, 0, blocks),
                        [&](const int b) {
                          const std::vector<int>& rows = found[static_cast<std::size_t>(b)];
-                         std::copy(rows.begin(), rows.end(), neighbours + offsets(n * b / blocks));
+                         std::copy(rows.begin(), rows.end(), neighbours + offsets(split.begin(b)));
                        });
   exec.fence();  // before the buffers go out of scope
 }
@@ -201,8 +201,7 @@ void update_neighbour_list(const ExecSpace& exec, NeighbourList<MemorySpace>& li
   const bool skip_self = self == SelfPairs::Exclude;
   if constexpr (runs_on_host<ExecSpace>()) {
     if (search == NeighbourSearch::Blocks) {
-      detail::search_by_blocks(exec, list, targets, grid, radius2, skip_self);
-      exec.fence();
+      detail::search_by_blocks(exec, list, targets, grid, radius2, skip_self);  // fences
       return;
     }
   }

@@ -20,9 +20,11 @@
 #include <spsph/kernels/CellGrid.hpp>
 #include <spsph/kernels/NeighbourList.hpp>
 #include <spsph/kernels/RowOffsets.hpp>
+#include <spsph/kernels/TargetBlocks.hpp>
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <stdexcept>
 
 namespace spsph {
@@ -86,17 +88,15 @@ template <class ExecSpace, class MemorySpace>
 int transpose_by_blocks(const ExecSpace& exec, const NeighbourList<MemorySpace>& list, int sources,
                         const IndexField<MemorySpace>& offsets, const IndexField<MemorySpace>& entries,
                         const IndexField<MemorySpace>& slot) {
-  const long targets = static_cast<long>(list.num_targets());
-  const int blocks =
-      static_cast<int>(std::max(1L, std::min<long>({static_cast<long>(exec.concurrency()), 64L, targets})));
+  const TargetBlocks split = target_blocks(exec, static_cast<std::int64_t>(list.num_targets()));
+  const int blocks = split.count;
   // cursor(b, j): block b's pairs with source j, then where block b writes its next one in row j.
   Kokkos::View<int**, Kokkos::LayoutRight, MemorySpace> cursor("spsph::transpose_block_cursor", blocks, sources);
-  // Block b holds the targets [targets * b / blocks, targets * (b + 1) / blocks).
   int out_of_range = 0;
   Kokkos::parallel_reduce(
       "spsph::transpose_count_blocks", Kokkos::RangePolicy<ExecSpace>(exec, 0, blocks),
       KOKKOS_LAMBDA(const int b, int& bad) {
-        for (int i = static_cast<int>(targets * b / blocks); i < static_cast<int>(targets * (b + 1) / blocks); ++i)
+        for (int i = static_cast<int>(split.begin(b)); i < static_cast<int>(split.end(b)); ++i)
           for (int k = list.begin(i); k < list.end(i); ++k) {
             const int j = list.neighbour(k);
             if (j < 0 || j >= sources)
@@ -121,7 +121,7 @@ int transpose_by_blocks(const ExecSpace& exec, const NeighbourList<MemorySpace>&
   shifted_counts_to_offsets(exec, "spsph::transpose_offsets", offsets, sources);
   Kokkos::parallel_for(
       "spsph::transpose_fill_blocks", Kokkos::RangePolicy<ExecSpace>(exec, 0, blocks), KOKKOS_LAMBDA(const int b) {
-        for (int i = static_cast<int>(targets * b / blocks); i < static_cast<int>(targets * (b + 1) / blocks); ++i)
+        for (int i = static_cast<int>(split.begin(b)); i < static_cast<int>(split.end(b)); ++i)
           for (int k = list.begin(i); k < list.end(i); ++k) {
             const int j = list.neighbour(k);
             const int t = offsets(j) + cursor(b, j)++;
