@@ -15,5 +15,5 @@ add_executable(spsph spsph/main.cpp spsph/CommandLine.cpp spsph/InfoCommand.cpp 
                      spsph/CompareCommand.cpp
                      ${spsph_bundled_cases_cpp})
 target_include_directories(spsph PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/spsph)
-target_link_libraries(spsph PRIVATE spsph::solver CLI11::CLI11 nlohmann_json::nlohmann_json spsph_warnings)
+target_link_libraries(spsph PRIVATE spsph::solver CLI11::CLI11 nlohmann_json::nlohmann_json spsph_compile_options)
 install(TARGETS spsph RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -13,6 +13,7 @@ int main(int argc, char* argv[]) {
   const auto info = spsph::build_info();
   benchmark::AddCustomContext("spsph_version", info.spsph_version);
   benchmark::AddCustomContext("spsph_build_type", info.build_type);
+  benchmark::AddCustomContext("spsph_cpu_target", info.cpu_target);
   benchmark::AddCustomContext("kokkos_version", info.kokkos_version);
   benchmark::AddCustomContext("backend", info.default_backend);
   benchmark::AddCustomContext("concurrency", std::to_string(spsph::default_concurrency()));

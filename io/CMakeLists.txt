@@ -19,7 +19,7 @@ target_include_directories(spsph_io PRIVATE $<BUILD_INTERFACE:${PROJECT_SOURCE_D
 # nlohmann-json is header-only and needed at build time only.
 target_link_libraries(spsph_io PUBLIC HDF5::HDF5 PRIVATE tomlplusplus::tomlplusplus PkgConfig::spsph_cairo
                                                          $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
-                                                         $<BUILD_INTERFACE:spsph_warnings>)
+                                                         $<BUILD_INTERFACE:spsph_compile_options>)
 if(Kokkos_ENABLE_CUDA)
   target_compile_options(spsph_io PRIVATE --host-only)
 endif()

@@ -3,7 +3,7 @@
 file(GLOB spsph_solver_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 if(spsph_solver_sources)
   add_library(spsph_solver STATIC ${spsph_solver_sources})
-  target_link_libraries(spsph_solver PUBLIC spsph::io spsph::kernels PRIVATE $<BUILD_INTERFACE:spsph_warnings>)
+  target_link_libraries(spsph_solver PUBLIC spsph::io spsph::kernels PRIVATE $<BUILD_INTERFACE:spsph_compile_options>)
   set(_scope PUBLIC)
   install(TARGETS spsph_solver EXPORT spsphTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 else()

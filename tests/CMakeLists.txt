@@ -11,7 +11,7 @@ list(REMOVE_ITEM spsph_test_sources ${CMAKE_CURRENT_SOURCE_DIR}/TestMain.cpp)
 foreach(source ${spsph_test_sources})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE spsph::solver spsph::io spsph::kernels spsph_test_main spsph_warnings)
+  target_link_libraries(${name} PRIVATE spsph::solver spsph::io spsph::kernels spsph_test_main spsph_compile_options)
   target_compile_definitions(${name} PRIVATE SPSPH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                              SPSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # PRE_TEST: listing the tests runs the binary, which a CUDA build cannot do without a GPU.
@@ -35,7 +35,7 @@ pkg_check_modules(spsph_test_cairo REQUIRED IMPORTED_TARGET cairo)
 target_link_libraries(TestParticleRender PRIVATE PkgConfig::spsph_test_cairo)
 
 add_executable(spsph-determinism-probe determinism_probe.cpp)
-target_link_libraries(spsph-determinism-probe PRIVATE spsph::kernels spsph_warnings)
+target_link_libraries(spsph-determinism-probe PRIVATE spsph::kernels spsph_compile_options)
 if(SPSPH_BACKEND STREQUAL "OpenMP")
   add_test(NAME determinism.one_vs_two_openmp_threads
            COMMAND ${CMAKE_COMMAND} -DPROBE=$<TARGET_FILE:spsph-determinism-probe>
@@ -48,6 +48,15 @@ add_test(NAME app.info COMMAND spsph info)
 set_tests_properties(app.info PROPERTIES PASS_REGULAR_EXPRESSION "Kokkos backends[^\n]*${SPSPH_BACKEND}" LABELS app)
 add_test(NAME app.info_json COMMAND spsph info --json)
 set_tests_properties(app.info_json PROPERTIES PASS_REGULAR_EXPRESSION "\"kokkos_backends\": \\[" LABELS app)
+# The CPU the build's own code was compiled for (SPSPH_CPU_ARCH, cmake/CpuArch.cmake).
+if(SPSPH_CPU_ARCH STREQUAL "")
+  set(spsph_cpu_target_regex "compiled for +portable\n")
+else()
+  string(REGEX REPLACE "([][+.*?()^$|\\])" "\\\\\\1" spsph_cpu_arch_regex "${SPSPH_CPU_ARCH}")
+  set(spsph_cpu_target_regex "compiled for +-march=${spsph_cpu_arch_regex}\n")
+endif()
+add_test(NAME app.info_cpu_target COMMAND spsph info)
+set_tests_properties(app.info_cpu_target PROPERTIES PASS_REGULAR_EXPRESSION "${spsph_cpu_target_regex}" LABELS app)
 add_test(NAME app.unknown_subcommand_fails COMMAND spsph frobnicate)
 set_tests_properties(app.unknown_subcommand_fails PROPERTIES WILL_FAIL TRUE LABELS app)
 # --help is spsph's (Kokkos' under --kokkos-help), unknown subcommands are named, --threads N, the

@@ -25,6 +25,7 @@ int run_info(const InfoOptions& options, std::ostream& out) {
     const nlohmann::ordered_json doc = {{"spsph_version", info.spsph_version},
                                         {"build_type", info.build_type},
                                         {"compiler", info.compiler},
+                                        {"cpu_target", info.cpu_target},
                                         {"kokkos_version", info.kokkos_version},
                                         {"kokkos_backends", info.kokkos_backends},
                                         {"backend", info.default_backend},
@@ -39,6 +40,7 @@ int run_info(const InfoOptions& options, std::ostream& out) {
     return 0;
   }
   out << "spsph " << info.spsph_version << " (" << info.build_type << ", " << info.compiler << ")\n"
+      << "  compiled for    " << info.cpu_target << "\n"
       << "  Kokkos          " << info.kokkos_version << "\n"
       << "  Kokkos backends " << join(info.kokkos_backends, ", ") << "\n"
       << "  running on      " << info.default_backend << ", concurrency " << concurrency << "\n"

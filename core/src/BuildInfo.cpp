@@ -12,6 +12,9 @@
 #ifndef SPSPH_BUILD_TYPE
 #define SPSPH_BUILD_TYPE "unknown"
 #endif
+#ifndef SPSPH_CPU_TARGET
+#define SPSPH_CPU_TARGET "unknown"
+#endif
 
 namespace spsph {
 
@@ -35,6 +38,7 @@ BuildInfo build_info() {
   info.spsph_version = SPSPH_VERSION;
   info.build_type = SPSPH_BUILD_TYPE;
   info.compiler = compiler_string();
+  info.cpu_target = SPSPH_CPU_TARGET;
   const int kv = KOKKOS_VERSION;
   info.kokkos_version =
       std::to_string(kv / 10000) + "." + std::to_string(kv / 100 % 100) + "." + std::to_string(kv % 100);

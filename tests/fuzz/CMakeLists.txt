@@ -2,7 +2,7 @@
 # valid ones (and bad command-line options) to a 2-step `spsph run` (FuzzCases.cpp). About two
 # minutes on 2 cores; ctest label `fuzz`. Not in CUDA builds (every spsph process would need the GPU).
 add_executable(spsph-fuzz-cases FuzzCases.cpp CaseMutator.cpp ChildProcess.cpp)
-target_link_libraries(spsph-fuzz-cases PRIVATE spsph_warnings)
+target_link_libraries(spsph-fuzz-cases PRIVATE spsph_compile_options)
 if(NOT SPSPH_BACKEND STREQUAL "Cuda")
   add_test(NAME fuzz.bundled_case_mutants
            COMMAND spsph-fuzz-cases --spsph $<TARGET_FILE:spsph> --cases ${PROJECT_SOURCE_DIR}/cases

@@ -11,6 +11,7 @@ struct BuildInfo {
   std::string spsph_version;
   std::string build_type;
   std::string compiler;
+  std::string cpu_target;  // SPSPH_CPU_ARCH: "-march=..." or portable (cmake/CpuArch.cmake)
   std::string kokkos_version;
   std::vector<std::string> kokkos_backends;  // enabled in the Kokkos install
   std::string default_backend;               // the one spsph runs on (SPSPH_BACKEND)
