@@ -6,6 +6,7 @@
 
 #include <Kokkos_Core.hpp>
 #include <cstdlib>
+#include <string>
 
 int main(int argc, char* argv[]) {
   setenv("OMP_PROC_BIND", "false", /*overwrite=*/0);  // else Kokkos warns on stdout
@@ -14,6 +15,7 @@ int main(int argc, char* argv[]) {
   benchmark::AddCustomContext("spsph_version", info.spsph_version);
   benchmark::AddCustomContext("spsph_build_type", info.build_type);
   benchmark::AddCustomContext("spsph_cpu_target", info.cpu_target);
+  benchmark::AddCustomContext("spsph_simd_lanes", std::to_string(info.simd_lanes));
   benchmark::AddCustomContext("kokkos_version", info.kokkos_version);
   benchmark::AddCustomContext("backend", info.default_backend);
   benchmark::AddCustomContext("concurrency", std::to_string(spsph::default_concurrency()));

@@ -5,7 +5,8 @@
 // artificial viscosity, body force and damping; the symmetric form and CSPM's corrected difference
 // form with a random correction matrix; with the artificial stress of Eq. (4.82) (std::pow, R from
 // core/ArtificialStress.hpp); 1D, 2D and 3D. The pair gradients evaluated in place
-// (KernelPairGradients) must give bitwise the rates of the cached ones.
+// (KernelPairGradients) and those of the sliced cache (SlicedPairCache, read 8 targets at a time
+// where the build has SIMD lanes) must give bitwise the rates of the cached ones.
 
 #include "TestCommon.hpp"
 
@@ -18,6 +19,7 @@
 #include <spsph/kernels/NeighbourList.hpp>
 #include <spsph/kernels/PairGradients.hpp>
 #include <spsph/kernels/PairKernelCache.hpp>
+#include <spsph/kernels/SlicedPairCache.hpp>
 #include <spsph/kernels/StandardSphRates.hpp>
 #include <spsph/kernels/StressRate.hpp>
 #include <spsph/kernels/VelocityGradient.hpp>
@@ -39,6 +41,7 @@ void check_against_brute_force(bool cspm, Real artificial_stress_epsilon = 0) {
   const Real dx = 0.1;
   spsph::LatticeBlock<Dim> block;
   for (int d = 0; d < Dim; ++d) block.count[d] = n;
+  block.count[Dim - 1] = n - 1;  // 39, 132 and 180 nodes: the last group of 8 targets is partly empty
   block.spacing = dx;
   block.density = 2000;
   auto nodes = spsph::make_lattice_nodes<Dim, MS>(block);
@@ -108,18 +111,31 @@ void check_against_brute_force(bool cspm, Real artificial_stress_epsilon = 0) {
   spsph::VectorField<Dim, MS> acc_in_place("acc_in_place", N);
   compute(spsph::KernelPairGradients<Dim, MS, spsph::CubicSplineKernel<Dim>>(nodes.position, nodes.position, kernel),
           grad_in_place, acc_in_place);
+  // So does the sliced cache (8 targets side by side, the pairs with grad W != 0 only), read by
+  // the loop over 8 targets at once where this build has it (SPSPH_LANE_SIMD), else by the scalar loop.
+  spsph::SlicedPairCache<Dim, MS> sliced;
+  spsph::update_sliced_pair_cache(exec, list, nodes.position, nodes.position, kernel, sliced);
+  spsph::TensorField<Dim, MS> grad_sliced("grad_sliced", N);
+  spsph::VectorField<Dim, MS> acc_sliced("acc_sliced", N);
+  compute(sliced, grad_sliced, acc_sliced);
   exec.fence();
-  {
-    const auto g1 = spsph::test::to_host(grad), g2 = spsph::test::to_host(grad_in_place);
-    const auto a1 = spsph::test::to_host(acc), a2 = spsph::test::to_host(acc_in_place);
+  const auto count_differences = [&](const spsph::TensorField<Dim, MS>& g_other,
+                                     const spsph::VectorField<Dim, MS>& a_other) {
+    const auto g1 = spsph::test::to_host(grad), g2 = spsph::test::to_host(g_other);
+    const auto a1 = spsph::test::to_host(acc), a2 = spsph::test::to_host(a_other);
     std::size_t differ = 0;
     for (std::size_t i = 0; i < N; ++i)
       for (int a = 0; a < Dim; ++a) {
-        differ += a1(i, a) != a2(i, a);
-        for (int b = 0; b < Dim; ++b) differ += g1(i, a, b) != g2(i, a, b);
+        differ += a1(i, a) != a2(i, a) || std::signbit(a1(i, a)) != std::signbit(a2(i, a));
+        for (int b = 0; b < Dim; ++b)
+          differ += g1(i, a, b) != g2(i, a, b) || std::signbit(g1(i, a, b)) != std::signbit(g2(i, a, b));
       }
-    EXPECT_EQ(differ, 0u) << "in-place pair gradients differ from the cached ones";
-  }
+    return differ;
+  };
+  EXPECT_EQ(count_differences(grad_in_place, acc_in_place), 0u)
+      << "in-place pair gradients differ from the cached ones";
+  EXPECT_EQ(count_differences(grad_sliced, acc_sliced), 0u)
+      << "the sliced cache's rates differ from the list-ordered cache's (lanes: " << SPSPH_LANE_SIMD << ")";
   exec.fence();
   const auto grad_h = spsph::test::to_host(grad);
   const auto acc_h = spsph::test::to_host(acc);
@@ -285,9 +301,11 @@ TEST(StandardSphRates, StressRatesInTheLoopAreBitwiseTheSeparatePass) {
   spsph::compute_standard_sph_rates(exec, list, pairs, sources, stress, params, none, spsph::node_rates(grad, acc));
   spsph::compute_stress_rate(exec, grad, stress, plastic, nodes.density, soil, time, separate.stress, separate.plastic,
                              separate.density);
-  // As the phase calls it: the acceleration only, the gradient not stored.
+  // As the phase calls it: on the sliced cache, the acceleration only, the gradient not stored.
+  spsph::SlicedPairCache<D, MS> sliced;
+  spsph::update_sliced_pair_cache(exec, list, nodes.position, nodes.position, kernel, sliced);
   spsph::VectorField<D, MS> acc_fused("acc_fused", N);
-  spsph::compute_standard_sph_rates(exec, list, pairs, sources, stress, params, none, spsph::node_rates(acc_fused),
+  spsph::compute_standard_sph_rates(exec, list, sliced, sources, stress, params, none, spsph::node_rates(acc_fused),
                                     spsph::NoBoundary<D>{}, spsph::NoArtificialStressPairs{},
                                     spsph::particle_stress_rates<MS, D>(stress, plastic, nodes.density, soil, time,
                                                                         fused.stress, fused.plastic, fused.density));

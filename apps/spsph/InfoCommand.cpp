@@ -26,6 +26,7 @@ int run_info(const InfoOptions& options, std::ostream& out) {
                                         {"build_type", info.build_type},
                                         {"compiler", info.compiler},
                                         {"cpu_target", info.cpu_target},
+                                        {"simd_lanes", info.simd_lanes},
                                         {"kokkos_version", info.kokkos_version},
                                         {"kokkos_backends", info.kokkos_backends},
                                         {"backend", info.default_backend},
@@ -41,6 +42,8 @@ int run_info(const InfoOptions& options, std::ostream& out) {
   }
   out << "spsph " << info.spsph_version << " (" << info.build_type << ", " << info.compiler << ")\n"
       << "  compiled for    " << info.cpu_target << "\n"
+      << "  SIMD lanes      " << info.simd_lanes
+      << (info.simd_lanes > 1 ? " (the Standard SPH stage loop, 8 targets at a time)" : " (scalar loops)") << "\n"
       << "  Kokkos          " << info.kokkos_version << "\n"
       << "  Kokkos backends " << join(info.kokkos_backends, ", ") << "\n"
       << "  running on      " << info.default_backend << ", concurrency " << concurrency << "\n"

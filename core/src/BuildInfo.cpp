@@ -1,4 +1,5 @@
 #include <spsph/core/BuildInfo.hpp>
+#include <spsph/core/LaneSimd.hpp>
 #include <spsph/core/Types.hpp>
 
 #include <hdf5.h>
@@ -39,6 +40,9 @@ BuildInfo build_info() {
   info.build_type = SPSPH_BUILD_TYPE;
   info.compiler = compiler_string();
   info.cpu_target = SPSPH_CPU_TARGET;
+#if SPSPH_LANE_SIMD
+  info.simd_lanes = simd::lanes;
+#endif
   const int kv = KOKKOS_VERSION;
   info.kokkos_version =
       std::to_string(kv / 10000) + "." + std::to_string(kv / 100 % 100) + "." + std::to_string(kv % 100);

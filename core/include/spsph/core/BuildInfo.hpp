@@ -12,6 +12,7 @@ struct BuildInfo {
   std::string build_type;
   std::string compiler;
   std::string cpu_target;  // SPSPH_CPU_ARCH: "-march=..." or portable (cmake/CpuArch.cmake)
+  int simd_lanes = 1;      // targets the host stage loop advances at once (core/LaneSimd.hpp): 8 or 1
   std::string kokkos_version;
   std::vector<std::string> kokkos_backends;  // enabled in the Kokkos install
   std::string default_backend;               // the one spsph runs on (SPSPH_BACKEND)

@@ -16,16 +16,45 @@
 #include <spsph/kernels/PairGradients.hpp>
 #include <spsph/kernels/PairKernelCache.hpp>
 #include <spsph/kernels/ParticleViews.hpp>
+#include <spsph/kernels/StandardSphRatesLanes.hpp>
 #include <spsph/kernels/StandardSphSources.hpp>
 #include <spsph/kernels/StressRate.hpp>
 #include <spsph/kernels/VelocityGradient.hpp>
 
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace spsph {
 
 namespace detail {
+
+/// What the stage loop does for node i once its pair sums acc and grad are complete: the boundary
+/// terms, the body force and damping, the stores, and the node's stress, plastic strain and density
+/// rates from its velocity gradient. Shared by the scalar loop and the loop over 8 targets at once.
+template <int Dim, class MemorySpace, class StressView, class Boundary, class StressRates>
+struct StandardSphNodeFinish {
+  MomentumParameters<Dim> params;
+  MomentumParameters<Dim> wall_params;  // boundary pairs: symmetric form (sigma_B = sigma_i)
+  StressView stress;
+  Boundary boundary;
+  VectorField<Dim, MemorySpace> acceleration;
+  TensorField<Dim, MemorySpace> velocity_gradient;  // empty: not stored
+  StressRates stress_rates;
+
+  KOKKOS_INLINE_FUNCTION void operator()(int i, Real rho_i, const Vec<Dim>& ui, Real (&acc)[Dim],
+                                         Real (&grad)[Dim][Dim]) const {
+    Real si[Dim][Dim];
+    load_stress_matrix<Dim>(stress, i, si);
+    boundary.node_terms(wall_params, i, si, rho_i, ui, acc, grad);
+    finish_acceleration<Dim>(params, ui, acc);
+    for (int a = 0; a < Dim; ++a) acceleration(i, a) = acc[a];
+    if (velocity_gradient.extent(0) > 0)
+      for (int a = 0; a < Dim; ++a)
+        for (int b = 0; b < Dim; ++b) velocity_gradient(i, a, b) = grad[a][b];
+    stress_rates(i, grad);  // the node's stress, plastic strain and density rates, if asked for
+  }
+};
 
 /// The loop of compute_standard_sph_rates for one form: Cspm (the corrected gradient and the
 /// difference form of the stress divergence, Section 4.6) is a compile-time choice, so the pair
@@ -39,12 +68,18 @@ void standard_sph_rates_loop(const ExecSpace& exec, const NeighbourList<MemorySp
                              const NodeRates<Dim, MemorySpace>& rates, const Boundary& boundary,
                              const ArtificialStress& artificial_stress, const StressRates& stress_rates) {
   using S = StandardSphSources<Dim, MemorySpace>;
-  MomentumParameters<Dim> wall_params = params;  // boundary pairs: symmetric form (sigma_B = sigma_i)
+  MomentumParameters<Dim> wall_params = params;
   wall_params.cspm = false;
+  const StandardSphNodeFinish<Dim, MemorySpace, StressView, Boundary, StressRates> finish{
+      params, wall_params, stress, boundary, rates.acceleration, rates.velocity_gradient, stress_rates};
+#if SPSPH_LANE_SIMD
+  if constexpr (runs_on_host<ExecSpace>() && !ArtificialStress::active &&
+                std::is_same_v<Pairs, SlicedPairGradients<Dim, MemorySpace>>) {
+    standard_sph_pair_sums_lanes<Cspm>(exec, pairs.cache, sources, params, cspm_correction, finish);
+    return;
+  }
+#endif
   const auto rows = sources.rows;
-  const auto velocity_gradient = rates.velocity_gradient;
-  const bool store_gradient = velocity_gradient.extent(0) > 0;
-  const auto acceleration = rates.acceleration;
   // Inside the loop, Cspm itself (not a constexpr local: nvcc would take that for a capture in
   // an `if constexpr`) selects grad~W for both gradients and CSPM's stress divergence.
   Kokkos::parallel_for(
@@ -66,7 +101,8 @@ void standard_sph_rates_loop(const ExecSpace& exec, const NeighbourList<MemorySp
           for (int b = 0; b < Dim; ++b) ci[a][b] = Cspm ? cspm_correction(i, a, b) : Real(a == b);
         Real acc[Dim] = {};
         Real grad[Dim][Dim] = {};
-        for (int k = list.begin(i); k < list.end(i); ++k) {
+        const PairEntries entries = pairs.entries(list, i);
+        for (int k = entries.first; k < entries.last; k += entries.step) {
           int j;
           Vec<Dim> xij, dw, dwc, uij;
           Real r2;
@@ -112,15 +148,7 @@ void standard_sph_rates_loop(const ExecSpace& exec, const NeighbourList<MemorySp
           }
         }
         (void)as_pairs;
-        Real si[Dim][Dim];
-        load_stress_matrix<Dim>(stress, i, si);
-        boundary.node_terms(wall_params, i, si, rho_i, ui, acc, grad);
-        finish_acceleration<Dim>(params, ui, acc);
-        for (int a = 0; a < Dim; ++a) acceleration(i, a) = acc[a];
-        if (store_gradient)
-          for (int a = 0; a < Dim; ++a)
-            for (int b = 0; b < Dim; ++b) velocity_gradient(i, a, b) = grad[a][b];
-        stress_rates(i, grad);  // the node's stress, plastic strain and density rates, if asked for
+        finish(i, rho_i, ui, acc, grad);
       });
 }
 

@@ -21,6 +21,7 @@
 #include <spsph/kernels/NodeConstraints.hpp>
 #include <spsph/kernels/ParticleShifting.hpp>
 #include <spsph/kernels/PositionUpdate.hpp>
+#include <spsph/kernels/SlicedPairCache.hpp>
 #include <spsph/kernels/StandardSphRates.hpp>
 #include <spsph/kernels/StressRate.hpp>
 #include <spsph/kernels/VelocityGradient.hpp>
@@ -34,6 +35,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace spsph {
 
@@ -46,6 +48,11 @@ class StandardSphPhase : public PhaseOutput<Dim, typename ExecSpace::memory_spac
   using Vector = VectorField<Dim, memory_space>;
   using Scalar = ScalarField<memory_space>;
   using Fields = ParticleFieldViews<Dim, memory_space>;
+  /// The per-step pair data of the stage loop: 8 targets' pairs side by side where this build runs
+  /// the loop 8 targets at a time (SPSPH_LANE_SIMD, host threads), else in the list's own order
+  /// (where the sliced layout alone measured slower: its fill costs more than the loop saves).
+  using PairCache = std::conditional_t<SPSPH_LANE_SIMD && runs_on_host<ExecSpace>(), SlicedPairCache<Dim, memory_space>,
+                                       PairKernelCache<Dim, memory_space>>;
 
   StandardSphPhase(NodeSet<Dim, memory_space> nodes, const Material& material, const Kernel& kernel,
                    const StandardSphSettings<Dim>& settings, NodeConstraints<Dim, memory_space> constraints)
@@ -278,7 +285,7 @@ class StandardSphPhase : public PhaseOutput<Dim, typename ExecSpace::memory_spac
   NodeConstraints<Dim, memory_space> constraints_;
   VerletSkin<Dim, memory_space> skin_;
   NeighbourList<memory_space> list_;
-  PairKernelCache<Dim, memory_space> pairs_;       // x_ij, grad W_ij of list_, refreshed every step
+  PairCache pairs_;                                // x_ij, grad W_ij of list_, refreshed every step
   StandardSphSources<Dim, memory_space> sources_;  // the stage state packed per node, once per stage
   DummyWalls<Dim, memory_space> walls_;
   NeighbourList<memory_space> repulsion_pairs_;   // node -> repulsive boundary particles

@@ -1,0 +1,149 @@
+#pragma once
+// The pair sums of a Standard SPH stage (StandardSphRates.hpp) for 8 consecutive targets at once,
+// one per SIMD lane (LaneSimd.hpp), over a SlicedPairCache (SlicedPairCache.hpp): row r of a group
+// holds the r-th pair of each of its 8 targets, so x_ij and grad W of 8 pairs are one vector load
+// each, and the neighbour rows are gathered lane by lane. Every lane runs the scalar loop's
+// operations in the same order on the same pairs (the cache keeps them in list order), selecting
+// its old sums where its target has no pair left, so each target's sums are bitwise the scalar
+// loop's: the tests compare them with the scalar loop, and the golden runs hold.
+//
+// Host builds with 512-bit vectors only (SPSPH_LANE_SIMD); without the artificial stress, whose
+// pair term (a kernel value and a power per tensile pair) stays in the scalar loop.
+
+#include <spsph/core/LaneSimd.hpp>
+
+#if SPSPH_LANE_SIMD
+#include <spsph/kernels/MomentumRate.hpp>
+#include <spsph/kernels/SlicedPairCache.hpp>
+#include <spsph/kernels/StandardSphSources.hpp>
+
+#include <cstring>
+
+namespace spsph::detail {
+
+/// For each target i: acc (the stress divergence, Eq. (4.37) or CSPM's difference form, and the
+/// artificial viscosity, Eqs. (4.70)-(4.73)) and grad (the velocity gradient, Eq. (4.18), with
+/// grad~W under CSPM, Eq. (4.79)) over its pairs, then `finish(i, rho_i, u_i, acc, grad)`.
+template <bool Cspm, int Dim, class ExecSpace, class MemorySpace, class Finish>
+void standard_sph_pair_sums_lanes(const ExecSpace& exec, const SlicedPairCache<Dim, MemorySpace>& cache,
+                                  const StandardSphSources<Dim, MemorySpace>& sources,
+                                  const MomentumParameters<Dim>& params,
+                                  const TensorField<Dim, MemorySpace>& cspm_correction, const Finish& finish) {
+  using V = simd::Real8;
+  using M = simd::Mask8;
+  using S = StandardSphSources<Dim, MemorySpace>;
+  constexpr int L = simd::lanes;
+  static_assert(L == SlicedPairCache<Dim, MemorySpace>::lanes, "one target per lane");
+  const int n = static_cast<int>(cache.targets);
+  const int groups = static_cast<int>(cache.num_groups());
+  const Real* const rows = sources.rows.data();
+  const int width = static_cast<int>(sources.rows.extent(1));
+  const auto group_offset = cache.group_offset;
+  const auto group_rows = cache.group_rows;
+  const auto count = cache.count;
+  const int* const neighbour = cache.neighbour.data();
+  const Real* const xij = cache.xij.data();
+  const Real* const grad_w = cache.grad_w.data();
+  // The viscosity's constants, rounded as artificial_viscosity rounds them.
+  const Real h = params.smoothing_length, h2 = Real(0.01) * h * h;
+  const Real minus_alpha_c = -params.av_alpha * params.sound_speed, beta = params.av_beta;
+  Kokkos::parallel_for(
+      "spsph::standard_sph_rates_lanes", Kokkos::RangePolicy<ExecSpace>(exec, 0, groups), [=](const int g) {
+        const V zero = {};
+        const int i0 = g * L;
+        int target[L];  // the lane's target, or the last one for lanes past the end (read, never finished)
+        M length;
+        for (int l = 0; l < L; ++l) {
+          target[l] = i0 + l < n ? i0 + l : n - 1;
+          length[l] = count(i0 + l);
+        }
+        auto of_targets = [&](int column) {
+          V v;
+          for (int l = 0; l < L; ++l) v[l] = rows[target[l] * width + column];
+          return v;
+        };
+        V ti[Dim][Dim], ci[Dim][Dim], ui[Dim];
+        for (int a = 0; a < Dim; ++a)
+          for (int b = a; b < Dim; ++b) ti[a][b] = ti[b][a] = of_targets(S::stress + packed_stress_index<Dim>(a, b));
+        const V rho_i = of_targets(S::density), inv_rho_i = 1 / rho_i;
+        for (int d = 0; d < Dim; ++d) ui[d] = of_targets(S::velocity + d);
+        for (int a = 0; a < Dim; ++a)
+          for (int b = 0; b < Dim; ++b)
+            for (int l = 0; l < L; ++l) ci[a][b][l] = Cspm ? cspm_correction(target[l], a, b) : Real(a == b);
+        V acc[Dim], grad[Dim][Dim];
+        for (int a = 0; a < Dim; ++a) {
+          acc[a] = zero;
+          for (int b = 0; b < Dim; ++b) grad[a][b] = zero;
+        }
+        const int first_row = group_offset(g), used = group_rows(g);
+        for (int r = 0; r < used; ++r) {
+          const int row = first_row + r;
+          V dw[Dim], x[Dim];
+          for (int d = 0; d < Dim; ++d) {
+            std::memcpy(&dw[d], grad_w + (row * Dim + d) * L, sizeof(V));
+            std::memcpy(&x[d], xij + (row * Dim + d) * L, sizeof(V));
+          }
+          const Real* source[L];
+          for (int l = 0; l < L; ++l) source[l] = rows + neighbour[row * L + l] * width;
+          auto of_sources = [&](int column) {
+            V v;
+            for (int l = 0; l < L; ++l) v[l] = source[l][column];
+            return v;
+          };
+          V r2 = zero;
+          for (int d = 0; d < Dim; ++d) r2 += x[d] * x[d];
+          V uij[Dim], dwc[Dim];
+          for (int d = 0; d < Dim; ++d) uij[d] = ui[d] - of_sources(S::velocity + d);
+          for (int b = 0; b < Dim; ++b) {  // Eq. (4.79): grad~W = grad W . L_i
+            dwc[b] = Cspm ? zero : dw[b];
+            if (Cspm)
+              for (int c = 0; c < Dim; ++c) dwc[b] += dw[c] * ci[c][b];
+          }
+          const V m_j = of_sources(S::mass), v_j = of_sources(S::volume);
+          V grad_new[Dim][Dim], acc_new[Dim];
+          for (int a = 0; a < Dim; ++a) {  // Eq. (4.18), as accumulate_velocity_gradient_pair
+            const V du = v_j * -uij[a];
+            for (int b = 0; b < Dim; ++b) grad_new[a][b] = grad[a][b] + du * dwc[b];
+          }
+          V tj[Dim][Dim];
+          for (int a = 0; a < Dim; ++a)
+            for (int b = a; b < Dim; ++b) tj[a][b] = tj[b][a] = of_sources(S::stress + packed_stress_index<Dim>(a, b));
+          for (int a = 0; a < Dim; ++a) {
+            acc_new[a] = acc[a];
+            if (Cspm) {  // CSPM's difference form of the stress divergence
+              const V factor = v_j * inv_rho_i;
+              for (int b = 0; b < Dim; ++b) acc_new[a] += factor * (tj[a][b] - ti[a][b]) * dwc[b];
+            } else {  // Eq. (4.37) with t = sigma / rho^2
+              for (int b = 0; b < Dim; ++b) acc_new[a] += m_j * (ti[a][b] + tj[a][b]) * dw[b];
+            }
+          }
+          {  // artificial_viscosity (MomentumRate.hpp), its early return on u_ij . x_ij = 0 as a select
+            V u_dot_x = zero;
+            for (int d = 0; d < Dim; ++d) u_dot_x += uij[d] * x[d];
+            const V approach = Real(0.5) * (u_dot_x - simd::abs(u_dot_x));
+            const V phi = h * approach / (r2 + h2);
+            const V pi_ij = (minus_alpha_c * phi + beta * phi * phi) / (Real(0.5) * (rho_i + of_sources(S::density)));
+            const V pi = u_dot_x == zero ? zero : pi_ij;
+            for (int a = 0; a < Dim; ++a) acc_new[a] -= m_j * pi * dw[a];
+          }
+          const M has_pair = length > (M{} + r);  // the lanes whose target has an r-th pair
+          for (int a = 0; a < Dim; ++a) {
+            acc[a] = has_pair ? acc_new[a] : acc[a];
+            for (int b = 0; b < Dim; ++b) grad[a][b] = has_pair ? grad_new[a][b] : grad[a][b];
+          }
+        }
+        for (int l = 0; l < L && i0 + l < n; ++l) {
+          Real acc_l[Dim], grad_l[Dim][Dim];
+          Vec<Dim> ui_l;
+          for (int a = 0; a < Dim; ++a) {
+            acc_l[a] = acc[a][l];
+            ui_l[a] = ui[a][l];
+            for (int b = 0; b < Dim; ++b) grad_l[a][b] = grad[a][b][l];
+          }
+          finish(i0 + l, rho_i[l], ui_l, acc_l, grad_l);
+        }
+      });
+}
+
+}  // namespace spsph::detail
+#endif
