@@ -8,6 +8,7 @@
 #include <spsph/core/SmoothingKernel.hpp>
 #include <spsph/core/materials/DruckerPrager.hpp>
 #include <spsph/kernels/ReorderByCell.hpp>
+#include <spsph/kernels/SlicedPairCache.hpp>
 #include <spsph/solver/StandardSphSolver.hpp>
 
 #include "BenchSupport.hpp"
@@ -64,7 +65,8 @@ void BM_StandardSphStepInPlace(benchmark::State& state) { standard_sph_steps(sta
 
 /// The pieces of a step, to see where its time goes: one stage's fused pair loop (velocity gradient
 /// + acceleration) and one stage's Drucker-Prager stress rate, on the same block.
-void BM_StandardSphStagePairLoop(benchmark::State& state) {
+template <class PairCache>
+void standard_sph_stage_pair_loop(benchmark::State& state) {
   constexpr int D = 2;
   const int side = static_cast<int>(std::lround(std::sqrt(static_cast<double>(state.range(0)))));
   const double dx = 0.01, h = 1.2 * dx;
@@ -83,7 +85,7 @@ void BM_StandardSphStagePairLoop(benchmark::State& state) {
   params.av_alpha = 0.1;
   params.sound_speed = 200;
   params.smoothing_length = h;
-  spsph::PairKernelCache<D, MS> pairs;
+  PairCache pairs;
   spsph::update_pair_kernel_cache(Exec(), list, nodes.position, nodes.position, w, pairs);
   spsph::StandardSphSources<D, MS> sources;
   for (auto _ : state) {  // a stage: packing the sources, then the pair loop
@@ -99,7 +101,20 @@ void BM_StandardSphStagePairLoop(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(nodes.size()), benchmark::Counter::kIsIterationInvariantRate);
 }
 
+void BM_StandardSphStagePairLoop(benchmark::State& state) {
+  standard_sph_stage_pair_loop<spsph::PairKernelCache<2, MS>>(state);
+}
+/// The same loop on the sliced cache (SlicedPairCache.hpp): 8 targets at a time where the build has
+/// SIMD lanes (spsph info), else the scalar loop over that layout (the candidate layout for a GPU).
+void BM_StandardSphStagePairLoopSliced(benchmark::State& state) {
+  standard_sph_stage_pair_loop<spsph::SlicedPairCache<2, MS>>(state);
+}
+
 BENCHMARK(BM_StandardSphStagePairLoop)->Apply(spsph::bench::node_counts)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_StandardSphStagePairLoopSliced)
+    ->Apply(spsph::bench::node_counts)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(BM_StandardSphStep)->Apply(spsph::bench::node_counts)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_StandardSphStepInPlace)->Apply(spsph::bench::node_counts)->Unit(benchmark::kMillisecond)->UseRealTime();
 

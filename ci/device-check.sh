@@ -125,10 +125,10 @@ done
 bench=$cuda_build/bench/spsph-bench
 if [ -x "$bench" ]; then
   if [ $stand_in = 1 ]; then
-    filter='BM_StandardSphStagePairLoop/10000/|BM_StandardSphStep(InPlace)?/10000/|BM_StressParticleStepMoving/config:3/nodes:10000/|BM_TwoPhaseStepStandardSph/10000/'
+    filter='BM_StandardSphStagePairLoop(Sliced)?/10000/|BM_StandardSphStep(InPlace)?/10000/|BM_StressParticleStepMoving/config:3/nodes:10000/|BM_TwoPhaseStepStandardSph/10000/'
     bench_env=(env OMP_NUM_THREADS=2) min_time=0.01
   else
-    filter='BM_StandardSphStagePairLoop/|BM_StandardSphStep(InPlace)?/|BM_StressParticleStepMoving/config:(1|3)/|BM_TwoPhaseStep'
+    filter='BM_StandardSphStagePairLoop(Sliced)?/|BM_StandardSphStep(InPlace)?/|BM_StressParticleStepMoving/config:(1|3)/|BM_TwoPhaseStep'
     filter="($filter)(nodes:)?(100000|1000000|10000000)/"
     bench_env=(env SPSPH_BENCH_LARGE=1) min_time=0.5
   fi

@@ -2,7 +2,7 @@
 // target, its entries are exactly the list entries with grad W != 0, in list order, with x_ij and
 // grad W bitwise those of the list-ordered PairKernelCache; lanes past the last target hold none;
 // a group's rows run to its longest count and the padding below it is valid to read (neighbour 0,
-// zeros); W in list order when asked for. Then a list that grows (the storage reallocates) and an
+// zeros); W in list order and per kept pair when asked for. Then a list that grows (the storage reallocates) and an
 // empty one. 1D, 2D and 3D, a Verlet skin so that the list holds pairs beyond the support.
 
 #include "TestCommon.hpp"
@@ -55,6 +55,7 @@ void check_sliced_cache(int side, Real skin) {
   const auto neighbour = spsph::test::to_host(sliced.neighbour);
   const auto x = spsph::test::to_host(sliced.xij), dw = spsph::test::to_host(sliced.grad_w);
   const auto w = spsph::test::to_host(sliced.w);
+  const auto w_pair = spsph::test::to_host(sliced.w_pair);
   std::size_t kept = 0, skipped = 0, wrong = 0;
   for (std::size_t g = 0; g < sliced.num_groups(); ++g) {
     int longest = 0, longest_list = 0;
@@ -74,7 +75,7 @@ void check_sliced_cache(int side, Real skin) {
           continue;
         }
         const int row = group_offset(g) + c++;
-        wrong += neighbour(row * L + l) != nb(k);
+        wrong += neighbour(row * L + l) != nb(k) || !(w_pair(row, l) == ref_w(k));
         for (int d = 0; d < Dim; ++d)
           wrong += !(x(row, d, l) == ref_x(k, d) && dw(row, d, l) == ref_dw(k, d) &&
                      std::signbit(dw(row, d, l)) == std::signbit(ref_dw(k, d)));
@@ -89,7 +90,7 @@ void check_sliced_cache(int side, Real skin) {
         << "group " << g << ": room for its longest list row";
     for (int l = 0; l < L; ++l)  // the padding the loops read, masked
       for (int row = group_offset(g) + count(g * L + l); row < group_offset(g) + group_rows(g); ++row) {
-        wrong += neighbour(row * L + l) != 0;
+        wrong += neighbour(row * L + l) != 0 || w_pair(row, l) != 0;
         for (int d = 0; d < Dim; ++d) wrong += x(row, d, l) != 0 || dw(row, d, l) != 0;
       }
   }
@@ -117,7 +118,7 @@ TEST(SlicedPairCache, RefillsForALongerListAndForNoTargets) {
   const auto short_list = spsph::find_neighbours(exec, nodes.position, nodes.position, kernel.support_radius());
   spsph::update_sliced_pair_cache(exec, short_list, nodes.position, nodes.position, kernel, sliced);
   const std::size_t rows_before = sliced.capacity_rows();
-  EXPECT_TRUE(sliced.w.extent(0) == 0) << "no W unless asked for";
+  EXPECT_TRUE(sliced.w.extent(0) == 0 && sliced.w_pair.extent(0) == 0) << "no W unless asked for";
   const auto long_list = spsph::find_neighbours(exec, nodes.position, nodes.position, 2 * kernel.support_radius());
   spsph::update_sliced_pair_cache(exec, long_list, nodes.position, nodes.position, kernel, sliced);
   exec.fence();

@@ -11,6 +11,7 @@
 #include "TestCommon.hpp"
 
 #include <spsph/core/ArtificialStress.hpp>
+#include <spsph/core/LaneSimd.hpp>
 #include <spsph/core/Lattice.hpp>
 #include <spsph/core/SmoothingKernel.hpp>
 #include <spsph/core/StressLayout.hpp>
@@ -113,10 +114,17 @@ void check_against_brute_force(bool cspm, Real artificial_stress_epsilon = 0) {
           grad_in_place, acc_in_place);
   // So does the sliced cache (8 targets side by side, the pairs with grad W != 0 only), read by
   // the loop over 8 targets at once where this build has it (SPSPH_LANE_SIMD), else by the scalar loop.
+  // With the artificial stress the loop over 8 targets reads f_ij from the cache's W_ij: a cache
+  // filled without them is refused there.
   spsph::SlicedPairCache<Dim, MS> sliced;
-  spsph::update_sliced_pair_cache(exec, list, nodes.position, nodes.position, kernel, sliced);
   spsph::TensorField<Dim, MS> grad_sliced("grad_sliced", N);
   spsph::VectorField<Dim, MS> acc_sliced("acc_sliced", N);
+  if (SPSPH_LANE_SIMD && artificial_stress_epsilon > 0) {
+    spsph::update_sliced_pair_cache(exec, list, nodes.position, nodes.position, kernel, sliced);
+    EXPECT_THROW(compute(sliced, grad_sliced, acc_sliced), std::invalid_argument);
+  }
+  spsph::update_sliced_pair_cache(exec, list, nodes.position, nodes.position, kernel, sliced,
+                                  artificial_stress_epsilon > 0);
   compute(sliced, grad_sliced, acc_sliced);
   exec.fence();
   const auto count_differences = [&](const spsph::TensorField<Dim, MS>& g_other,

@@ -19,6 +19,7 @@
 #include <spsph/core/Types.hpp>
 #include <spsph/kernels/NeighbourList.hpp>
 #include <spsph/kernels/RowOffsets.hpp>
+#include <spsph/kernels/ShepardInterpolation.hpp>  // nondeduced_t
 
 #include <cstddef>
 #include <stdexcept>
@@ -34,9 +35,11 @@ struct SlicedPairCache {
   IndexField<MemorySpace> neighbour;     // [rows * lanes]: j of entry (row, lane)
   Kokkos::View<Real* [Dim][lanes], Kokkos::LayoutRight, MemorySpace> xij;     // [row][d][lane]
   Kokkos::View<Real* [Dim][lanes], Kokkos::LayoutRight, MemorySpace> grad_w;  // [row][d][lane]
-  Kokkos::View<Real*, MemorySpace>
-      w;                    // W_ij of every list entry, in the list's order; empty unless filled `with_values`
-  std::size_t targets = 0;  // the list's targets at the last fill
+  // W_ij `with_values`, else empty: of every list entry in the list's own order (XSPH's move reads
+  // it, PositionUpdate.hpp), and of every kept pair as x_ij (the artificial stress's f_ij, Eq. (4.83)).
+  Kokkos::View<Real*, MemorySpace> w;
+  Kokkos::View<Real* [lanes], Kokkos::LayoutRight, MemorySpace> w_pair;  // [row][lane]
+  std::size_t targets = 0;                                               // the list's targets at the last fill
 
   std::size_t num_groups() const { return (targets + lanes - 1) / lanes; }
   /// Rows the storage can hold before update_sliced_pair_cache must reallocate.
@@ -49,7 +52,7 @@ struct SlicedPairCache {
 
 /// Fills `cache` for `list` (node -> node, or any targets -> sources) from the current positions:
 /// x_ij = x_i - x_j and grad_i W_ij of every pair with grad W != 0, and, `with_values`, W_ij of
-/// every list entry in the list's own order (XSPH's move reads it, PositionUpdate.hpp). Reallocates
+/// every list entry in the list's own order and of every kept pair (SlicedPairCache::w, w_pair). Reallocates
 /// with 25 % headroom when the rows outgrow the storage. The same cache for any thread count.
 template <class ExecSpace, int Dim, class MemorySpace, class Kernel>
 void update_sliced_pair_cache(const ExecSpace& exec, const NeighbourList<MemorySpace>& list,
@@ -93,17 +96,24 @@ void update_sliced_pair_cache(const ExecSpace& exec, const NeighbourList<MemoryS
     cache.grad_w = decltype(cache.grad_w)(
         Kokkos::view_alloc("spsph::SlicedPairCache::grad_w", Kokkos::WithoutInitializing), grown);
   }
-  if (!with_values)
+  if (!with_values) {
     cache.w = {};
-  else if (cache.w.extent(0) < list.capacity())
-    cache.w = decltype(cache.w)(Kokkos::view_alloc("spsph::SlicedPairCache::w", Kokkos::WithoutInitializing),
-                                list.capacity());
+    cache.w_pair = {};
+  } else {
+    if (cache.w.extent(0) < list.capacity())
+      cache.w = decltype(cache.w)(Kokkos::view_alloc("spsph::SlicedPairCache::w", Kokkos::WithoutInitializing),
+                                  list.capacity());
+    if (cache.w_pair.extent(0) < cache.capacity_rows())
+      cache.w_pair = decltype(cache.w_pair)(
+          Kokkos::view_alloc("spsph::SlicedPairCache::w_pair", Kokkos::WithoutInitializing), cache.capacity_rows());
+  }
   const auto group_rows = cache.group_rows;
   const auto count = cache.count;
   const auto neighbour = cache.neighbour;
   const auto xij = cache.xij;
   const auto grad_w = cache.grad_w;
   const auto w = cache.w;
+  const auto w_pair = cache.w_pair;
   Kokkos::parallel_for(
       "spsph::sliced_pair_cache", Kokkos::RangePolicy<ExecSpace>(exec, 0, groups), KOKKOS_LAMBDA(const int g) {
         const int first_row = group_offset(g);
@@ -116,11 +126,13 @@ void update_sliced_pair_cache(const ExecSpace& exec, const NeighbourList<MemoryS
               const int j = list.neighbour(k);
               const auto pair = pair_geometry<Dim>(target_position, i, source_position, j);
               const auto dw = kernel.gradient(pair.xij, pair.r);
-              if (with_values) w(k) = kernel.value(pair.r);
+              const Real w_ij = with_values ? kernel.value(pair.r) : Real(0);
+              if (with_values) w(k) = w_ij;
               bool inside = false;
               for (int d = 0; d < Dim; ++d) inside = inside || dw[d] != 0;
               if (!inside) continue;
               const int row = first_row + kept++;
+              if (with_values) w_pair(row, l) = w_ij;
               neighbour(row * L + l) = j;
               for (int d = 0; d < Dim; ++d) {
                 xij(row, d, l) = pair.xij[d];
@@ -134,6 +146,7 @@ void update_sliced_pair_cache(const ExecSpace& exec, const NeighbourList<MemoryS
           for (int row = first_row + count(g * L + l); row < first_row + used; ++row) {
             neighbour(row * L + l) = 0;
             for (int d = 0; d < Dim; ++d) xij(row, d, l) = grad_w(row, d, l) = 0;
+            if (with_values) w_pair(row, l) = 0;
           }
         group_rows(g) = used;
       });

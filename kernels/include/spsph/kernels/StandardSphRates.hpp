@@ -73,9 +73,8 @@ void standard_sph_rates_loop(const ExecSpace& exec, const NeighbourList<MemorySp
   const StandardSphNodeFinish<Dim, MemorySpace, StressView, Boundary, StressRates> finish{
       params, wall_params, stress, boundary, rates.acceleration, rates.velocity_gradient, stress_rates};
 #if SPSPH_LANE_SIMD
-  if constexpr (runs_on_host<ExecSpace>() && !ArtificialStress::active &&
-                std::is_same_v<Pairs, SlicedPairGradients<Dim, MemorySpace>>) {
-    standard_sph_pair_sums_lanes<Cspm>(exec, pairs.cache, sources, params, cspm_correction, finish);
+  if constexpr (runs_on_host<ExecSpace>() && std::is_same_v<Pairs, SlicedPairGradients<Dim, MemorySpace>>) {
+    standard_sph_pair_sums_lanes<Cspm>(exec, pairs.cache, sources, params, cspm_correction, artificial_stress, finish);
     return;
   }
 #endif

@@ -7,28 +7,48 @@
 // its old sums where its target has no pair left, so each target's sums are bitwise the scalar
 // loop's: the tests compare them with the scalar loop, and the golden runs hold.
 //
-// Host builds with 512-bit vectors only (SPSPH_LANE_SIMD); without the artificial stress, whose
-// pair term (a kernel value and a power per tensile pair) stays in the scalar loop.
+// Host builds with 512-bit vectors only (SPSPH_LANE_SIMD). With the artificial stress (Eq. (4.82))
+// the cache must hold W_ij (filled `with_values`): its f_ij = W_ij / W(dx) per pair.
 
 #include <spsph/core/LaneSimd.hpp>
 
 #if SPSPH_LANE_SIMD
+#include <spsph/kernels/ArtificialStress.hpp>
 #include <spsph/kernels/MomentumRate.hpp>
 #include <spsph/kernels/SlicedPairCache.hpp>
 #include <spsph/kernels/StandardSphSources.hpp>
 
 #include <cstring>
+#include <stdexcept>
 
 namespace spsph::detail {
+
+/// KernelRatioPower (ArtificialStress.hpp) per lane: the same squarings in the same order, the
+/// square root and pow lane by lane (both correctly rounded or the same function: bitwise).
+inline simd::Real8 kernel_ratio_power(const KernelRatioPower& power, const simd::Real8& f) {
+  simd::Real8 result;
+  if (power.whole < 0) {
+    for (int l = 0; l < simd::lanes; ++l) result[l] = math::pow(f[l], power.exponent);
+    return result;
+  }
+  for (int l = 0; l < simd::lanes; ++l) result[l] = power.half ? math::sqrt(f[l]) : Real(1);
+  simd::Real8 base = f;
+  for (int e = power.whole; e > 0; e >>= 1) {
+    if (e & 1) result *= base;
+    base *= base;
+  }
+  return result;
+}
 
 /// For each target i: acc (the stress divergence, Eq. (4.37) or CSPM's difference form, and the
 /// artificial viscosity, Eqs. (4.70)-(4.73)) and grad (the velocity gradient, Eq. (4.18), with
 /// grad~W under CSPM, Eq. (4.79)) over its pairs, then `finish(i, rho_i, u_i, acc, grad)`.
-template <bool Cspm, int Dim, class ExecSpace, class MemorySpace, class Finish>
+template <bool Cspm, int Dim, class ExecSpace, class MemorySpace, class ArtificialStress, class Finish>
 void standard_sph_pair_sums_lanes(const ExecSpace& exec, const SlicedPairCache<Dim, MemorySpace>& cache,
                                   const StandardSphSources<Dim, MemorySpace>& sources,
                                   const MomentumParameters<Dim>& params,
-                                  const TensorField<Dim, MemorySpace>& cspm_correction, const Finish& finish) {
+                                  const TensorField<Dim, MemorySpace>& cspm_correction,
+                                  const ArtificialStress& artificial_stress, const Finish& finish) {
   using V = simd::Real8;
   using M = simd::Mask8;
   using S = StandardSphSources<Dim, MemorySpace>;
@@ -44,6 +64,11 @@ void standard_sph_pair_sums_lanes(const ExecSpace& exec, const SlicedPairCache<D
   const int* const neighbour = cache.neighbour.data();
   const Real* const xij = cache.xij.data();
   const Real* const grad_w = cache.grad_w.data();
+  const Real* const w_pair = cache.w_pair.data();  // W_ij, for the artificial stress
+  if (ArtificialStress::active && cache.w_pair.extent(0) < cache.capacity_rows())
+    throw std::invalid_argument(
+        "compute_standard_sph_rates: the artificial stress over a sliced pair cache needs its W_ij "
+        "(update_sliced_pair_cache with_values)");
   // The viscosity's constants, rounded as artificial_viscosity rounds them.
   const Real h = params.smoothing_length, h2 = Real(0.01) * h * h;
   const Real minus_alpha_c = -params.av_alpha * params.sound_speed, beta = params.av_beta;
@@ -70,6 +95,14 @@ void standard_sph_pair_sums_lanes(const ExecSpace& exec, const SlicedPairCache<D
         for (int a = 0; a < Dim; ++a)
           for (int b = 0; b < Dim; ++b)
             for (int l = 0; l < L; ++l) ci[a][b][l] = Cspm ? cspm_correction(target[l], a, b) : Real(a == b);
+        V ri[Dim][Dim];  // R_i (Eqs. (4.84)-(4.90)), when the artificial stress is on
+        M ri_zero = M{} - 1;
+        if constexpr (ArtificialStress::active)
+          for (int a = 0; a < Dim; ++a)
+            for (int b = a; b < Dim; ++b) {
+              ri[a][b] = ri[b][a] = of_targets(S::artificial_stress + packed_stress_index<Dim>(a, b));
+              ri_zero = ri_zero & (ri[a][b] == zero);
+            }
         V acc[Dim], grad[Dim][Dim];
         for (int a = 0; a < Dim; ++a) {
           acc[a] = zero;
@@ -126,7 +159,31 @@ void standard_sph_pair_sums_lanes(const ExecSpace& exec, const SlicedPairCache<D
             const V pi = u_dot_x == zero ? zero : pi_ij;
             for (int a = 0; a < Dim; ++a) acc_new[a] -= m_j * pi * dw[a];
           }
-          const M has_pair = length > (M{} + r);  // the lanes whose target has an r-th pair
+          const M has_pair = length > (M{} + r);     // the lanes whose target has an r-th pair
+          if constexpr (ArtificialStress::active) {  // Eq. (4.82), as ArtificialStressPairs::accumulate
+            V rsum[Dim][Dim];
+            M zero_r = ri_zero;
+            for (int a = 0; a < Dim; ++a)
+              for (int b = 0; b < Dim; ++b) {
+                const V rj = of_sources(S::artificial_stress + packed_stress_index<Dim>(a, b));
+                rsum[a][b] = ri[a][b] + rj;
+                zero_r = zero_r & (rj == zero);
+              }
+            V w_ij;
+            std::memcpy(&w_ij, w_pair + row * L, sizeof(V));
+            const V f = w_ij * artificial_stress.inv_w_ref;
+            const M tensile = has_pair & ~zero_r & (f > zero);  // skipped when both R vanish or f = 0
+            bool any = false;
+            for (int l = 0; l < L; ++l) any = any || tensile[l] != 0;
+            if (any) {
+              const V factor = m_j * kernel_ratio_power(artificial_stress.power, f);
+              for (int a = 0; a < Dim; ++a) {
+                V with_r = acc_new[a];
+                for (int b = 0; b < Dim; ++b) with_r += factor * rsum[a][b] * dw[b];
+                acc_new[a] = tensile ? with_r : acc_new[a];
+              }
+            }
+          }
           for (int a = 0; a < Dim; ++a) {
             acc[a] = has_pair ? acc_new[a] : acc[a];
             for (int b = 0; b < Dim; ++b) grad[a][b] = has_pair ? grad_new[a][b] : grad[a][b];

@@ -242,8 +242,7 @@ class StandardSphPhase : public PhaseOutput<Dim, typename ExecSpace::memory_spac
     }
     refresh_walls(rebuild);
     if (settings_.cache_pair_gradients)
-      update_pair_kernel_cache(exec_, list_, nodes_.position, nodes_.position, kernel_, pairs_,
-                               settings_.xsph_epsilon > 0);  // W for XSPH's next move
+      update_pair_kernel_cache(exec_, list_, nodes_.position, nodes_.position, kernel_, pairs_, pair_values_needed());
     if (settings_.cspm)
       compute_cspm_correction(exec_, list_, nodes_.position, nodes_.position, nodes_.mass, nodes_.density, kernel_,
                               cspm_);
@@ -271,6 +270,13 @@ class StandardSphPhase : public PhaseOutput<Dim, typename ExecSpace::memory_spac
       (void)dt;
       throw std::invalid_argument("StandardSphPhase: particle shifting is implemented in 2D only");
     }
+  }
+
+  /// W_ij in the pair cache: for XSPH's next move, and for the artificial stress's f_ij where the
+  /// stage loop reads it from the sliced cache (the scalar loop evaluates it per tensile pair).
+  bool pair_values_needed() const {
+    const bool sliced = std::is_same_v<PairCache, SlicedPairCache<Dim, memory_space>>;
+    return settings_.xsph_epsilon > 0 || (sliced && Dim <= 2 && settings_.artificial_stress_epsilon > 0);
   }
 
   void refresh_walls(bool rebuild) {
