@@ -1,13 +1,14 @@
 #pragma once
-// The pair sums of a Standard SPH stage (StandardSphRates.hpp) for 8 consecutive targets at once,
-// one per SIMD lane (LaneSimd.hpp), over a SlicedPairCache (SlicedPairCache.hpp): row r of a group
-// holds the r-th pair of each of its 8 targets, so x_ij and grad W of 8 pairs are one vector load
-// each, and the neighbour rows are gathered lane by lane. Every lane runs the scalar loop's
+// The pair sums of a Standard SPH stage (StandardSphRates.hpp) for 8 (AVX-512) or 4 (AVX2)
+// consecutive targets at once, one per SIMD lane (core/LaneSimd.hpp), over a SlicedPairCache
+// (SlicedPairCache.hpp): row r of a group holds the r-th pair of each of its 8 targets, so x_ij and
+// grad W of a lane's pairs are one vector load each, and the neighbour rows are gathered lane by
+// lane. With 4 lanes a group of the cache is two passes. Every lane runs the scalar loop's
 // operations in the same order on the same pairs (the cache keeps them in list order), selecting
 // its old sums where its target has no pair left, so each target's sums are bitwise the scalar
 // loop's: the tests compare them with the scalar loop, and the golden runs hold.
 //
-// Host builds with 512-bit vectors only (SPSPH_LANE_SIMD). With the artificial stress (Eq. (4.82))
+// Host builds with AVX-512 or AVX2 only (SPSPH_LANE_SIMD). With the artificial stress (Eq. (4.82))
 // the cache must hold W_ij (filled `with_values`): its f_ij = W_ij / W(dx) per pair.
 
 #include <spsph/core/LaneSimd.hpp>
@@ -25,14 +26,14 @@ namespace spsph::detail {
 
 /// KernelRatioPower (ArtificialStress.hpp) per lane: the same squarings in the same order, the
 /// square root and pow lane by lane (both correctly rounded or the same function: bitwise).
-inline simd::Real8 kernel_ratio_power(const KernelRatioPower& power, const simd::Real8& f) {
-  simd::Real8 result;
+inline simd::Reals kernel_ratio_power(const KernelRatioPower& power, const simd::Reals& f) {
+  simd::Reals result;
   if (power.whole < 0) {
     for (int l = 0; l < simd::lanes; ++l) result[l] = math::pow(f[l], power.exponent);
     return result;
   }
   for (int l = 0; l < simd::lanes; ++l) result[l] = power.half ? math::sqrt(f[l]) : Real(1);
-  simd::Real8 base = f;
+  simd::Reals base = f;
   for (int e = power.whole; e > 0; e >>= 1) {
     if (e & 1) result *= base;
     base *= base;
@@ -49,11 +50,12 @@ void standard_sph_pair_sums_lanes(const ExecSpace& exec, const SlicedPairCache<D
                                   const MomentumParameters<Dim>& params,
                                   const TensorField<Dim, MemorySpace>& cspm_correction,
                                   const ArtificialStress& artificial_stress, const Finish& finish) {
-  using V = simd::Real8;
-  using M = simd::Mask8;
+  using V = simd::Reals;
+  using M = simd::Masks;
   using S = StandardSphSources<Dim, MemorySpace>;
-  constexpr int L = simd::lanes;
-  static_assert(L == SlicedPairCache<Dim, MemorySpace>::lanes, "one target per lane");
+  constexpr int L = SlicedPairCache<Dim, MemorySpace>::lanes;  // targets per group of the cache
+  constexpr int W = simd::lanes;                               // targets per pass: a group in L / W parts
+  static_assert(L % W == 0, "a group of the cache splits into whole passes");
   const int n = static_cast<int>(cache.targets);
   const int groups = static_cast<int>(cache.num_groups());
   const Real* const rows = sources.rows.data();
@@ -73,18 +75,20 @@ void standard_sph_pair_sums_lanes(const ExecSpace& exec, const SlicedPairCache<D
   const Real h = params.smoothing_length, h2 = Real(0.01) * h * h;
   const Real minus_alpha_c = -params.av_alpha * params.sound_speed, beta = params.av_beta;
   Kokkos::parallel_for(
-      "spsph::standard_sph_rates_lanes", Kokkos::RangePolicy<ExecSpace>(exec, 0, groups), [=](const int g) {
+      "spsph::standard_sph_rates_lanes", Kokkos::RangePolicy<ExecSpace>(exec, 0, groups * (L / W)),
+      [=](const int pass) {
         const V zero = {};
-        const int i0 = g * L;
-        int target[L];  // the lane's target, or the last one for lanes past the end (read, never finished)
+        const int g = pass / (L / W), lane0 = pass % (L / W) * W;  // group g's lanes lane0 .. lane0 + W - 1
+        const int i0 = g * L + lane0;
+        int target[W];  // the lane's target, or the last one for lanes past the end (read, never finished)
         M length;
-        for (int l = 0; l < L; ++l) {
+        for (int l = 0; l < W; ++l) {
           target[l] = i0 + l < n ? i0 + l : n - 1;
           length[l] = count(i0 + l);
         }
         auto of_targets = [&](int column) {
           V v;
-          for (int l = 0; l < L; ++l) v[l] = rows[target[l] * width + column];
+          for (int l = 0; l < W; ++l) v[l] = rows[target[l] * width + column];
           return v;
         };
         V ti[Dim][Dim], ci[Dim][Dim], ui[Dim];
@@ -94,7 +98,7 @@ void standard_sph_pair_sums_lanes(const ExecSpace& exec, const SlicedPairCache<D
         for (int d = 0; d < Dim; ++d) ui[d] = of_targets(S::velocity + d);
         for (int a = 0; a < Dim; ++a)
           for (int b = 0; b < Dim; ++b)
-            for (int l = 0; l < L; ++l) ci[a][b][l] = Cspm ? cspm_correction(target[l], a, b) : Real(a == b);
+            for (int l = 0; l < W; ++l) ci[a][b][l] = Cspm ? cspm_correction(target[l], a, b) : Real(a == b);
         V ri[Dim][Dim];  // R_i (Eqs. (4.84)-(4.90)), when the artificial stress is on
         M ri_zero = M{} - 1;
         if constexpr (ArtificialStress::active)
@@ -113,14 +117,14 @@ void standard_sph_pair_sums_lanes(const ExecSpace& exec, const SlicedPairCache<D
           const int row = first_row + r;
           V dw[Dim], x[Dim];
           for (int d = 0; d < Dim; ++d) {
-            std::memcpy(&dw[d], grad_w + (row * Dim + d) * L, sizeof(V));
-            std::memcpy(&x[d], xij + (row * Dim + d) * L, sizeof(V));
+            std::memcpy(&dw[d], grad_w + (row * Dim + d) * L + lane0, sizeof(V));
+            std::memcpy(&x[d], xij + (row * Dim + d) * L + lane0, sizeof(V));
           }
-          const Real* source[L];
-          for (int l = 0; l < L; ++l) source[l] = rows + neighbour[row * L + l] * width;
+          const Real* source[W];
+          for (int l = 0; l < W; ++l) source[l] = rows + neighbour[row * L + lane0 + l] * width;
           auto of_sources = [&](int column) {
             V v;
-            for (int l = 0; l < L; ++l) v[l] = source[l][column];
+            for (int l = 0; l < W; ++l) v[l] = source[l][column];
             return v;
           };
           V r2 = zero;
@@ -170,11 +174,11 @@ void standard_sph_pair_sums_lanes(const ExecSpace& exec, const SlicedPairCache<D
                 zero_r = zero_r & (rj == zero);
               }
             V w_ij;
-            std::memcpy(&w_ij, w_pair + row * L, sizeof(V));
+            std::memcpy(&w_ij, w_pair + row * L + lane0, sizeof(V));
             const V f = w_ij * artificial_stress.inv_w_ref;
             const M tensile = has_pair & ~zero_r & (f > zero);  // skipped when both R vanish or f = 0
             bool any = false;
-            for (int l = 0; l < L; ++l) any = any || tensile[l] != 0;
+            for (int l = 0; l < W; ++l) any = any || tensile[l] != 0;
             if (any) {
               const V factor = m_j * kernel_ratio_power(artificial_stress.power, f);
               for (int a = 0; a < Dim; ++a) {
@@ -189,7 +193,7 @@ void standard_sph_pair_sums_lanes(const ExecSpace& exec, const SlicedPairCache<D
             for (int b = 0; b < Dim; ++b) grad[a][b] = has_pair ? grad_new[a][b] : grad[a][b];
           }
         }
-        for (int l = 0; l < L && i0 + l < n; ++l) {
+        for (int l = 0; l < W && i0 + l < n; ++l) {
           Real acc_l[Dim], grad_l[Dim][Dim];
           Vec<Dim> ui_l;
           for (int a = 0; a < Dim; ++a) {
