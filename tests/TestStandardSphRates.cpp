@@ -5,7 +5,7 @@
 // artificial viscosity, body force and damping; the symmetric form and CSPM's corrected difference
 // form with a random correction matrix; with the artificial stress of Eq. (4.82) (std::pow, R from
 // core/ArtificialStress.hpp); 1D, 2D and 3D. The pair gradients evaluated in place
-// (KernelPairGradients) and those of the sliced cache (SlicedPairCache, read 8 targets at a time
+// (KernelPairGradients) and those of the sliced cache (SlicedPairCache, read 8 or 4 targets at a time
 // where the build has SIMD lanes) must give bitwise the rates of the cached ones.
 
 #include "TestCommon.hpp"

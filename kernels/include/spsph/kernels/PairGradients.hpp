@@ -10,7 +10,7 @@
 //
 //   SlicedPairGradients  reads a SlicedPairCache (SlicedPairCache.hpp): the same values for the
 //                        pairs with grad W != 0 only, 8 targets' pairs side by side, for the
-//                        loop over 8 targets at a time (StandardSphRatesLanes.hpp).
+//                        loop over 8 or 4 targets at a time (StandardSphRatesLanes.hpp).
 //
 // Which is faster depends on the machine's memory bandwidth against its arithmetic (bench/README:
 // "Pair gradients in place"); on a GPU the in-place form also holds far fewer bytes per node.

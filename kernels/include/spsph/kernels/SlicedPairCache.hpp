@@ -1,10 +1,10 @@
 #pragma once
 // Per-step pair data of a neighbour list, laid out for a loop that advances `lanes` = 8
-// consecutive targets together: one SIMD lane each on a CPU (StandardSphRatesLanes.hpp), or 8
-// adjacent threads on a GPU. Targets are taken in groups of 8 (group g: targets 8g .. 8g + 7); a
-// group owns rows of 8 entries, and row r of group g holds the r-th pair of each of its 8 targets
-// side by side (the sliced ELLPACK layout of sparse matrix codes, "SELL-8"). So the pair data of
-// 8 targets is one contiguous load per component, not 8 scattered ones.
+// consecutive targets together: one SIMD lane each on a CPU (StandardSphRatesLanes.hpp; with 4
+// lanes, half a group per pass), or 8 adjacent threads on a GPU. Targets are taken in groups of 8 (group g: targets 8g
+// .. 8g + 7); a group owns rows of 8 entries, and row r of group g holds the r-th pair of each of its 8 targets side by
+// side (the sliced ELLPACK layout of sparse matrix codes, "SELL-8"). So the pair data of 8 targets is one contiguous
+// load per component, not 8 scattered ones.
 //
 // Only the pairs with grad_i W_ij != 0 are kept, in the list's order: the self pair and the pairs
 // inside the list's Verlet skin but beyond the kernel's support add nothing to any Standard SPH

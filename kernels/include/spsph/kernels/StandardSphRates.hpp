@@ -31,7 +31,7 @@ namespace detail {
 
 /// What the stage loop does for node i once its pair sums acc and grad are complete: the boundary
 /// terms, the body force and damping, the stores, and the node's stress, plastic strain and density
-/// rates from its velocity gradient. Shared by the scalar loop and the loop over 8 targets at once.
+/// rates from its velocity gradient. Shared by the scalar loop and the loop over 8 or 4 targets at once.
 template <int Dim, class MemorySpace, class StressView, class Boundary, class StressRates>
 struct StandardSphNodeFinish {
   MomentumParameters<Dim> params;
