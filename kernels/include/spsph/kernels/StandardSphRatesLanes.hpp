@@ -41,6 +41,14 @@ inline simd::Reals kernel_ratio_power(const KernelRatioPower& power, const simd:
   return result;
 }
 
+/// load_packed_stress (StandardSphSources.hpp) for a lane's worth of rows: `column(c)` gives
+/// column c of each lane's row.
+template <int Dim, class Column>
+inline void load_packed_stress_lanes(const Column& column, int first, simd::Reals (&t)[Dim][Dim]) {
+  for (int a = 0; a < Dim; ++a)
+    for (int b = a; b < Dim; ++b) t[a][b] = t[b][a] = column(first + packed_stress_index<Dim>(a, b));
+}
+
 /// For each target i: acc (the stress divergence, Eq. (4.37) or CSPM's difference form, and the
 /// artificial viscosity, Eqs. (4.70)-(4.73)) and grad (the velocity gradient, Eq. (4.18), with
 /// grad~W under CSPM, Eq. (4.79)) over its pairs, then `finish(i, rho_i, u_i, acc, grad)`.
@@ -92,8 +100,7 @@ void standard_sph_pair_sums_lanes(const ExecSpace& exec, const SlicedPairCache<D
           return v;
         };
         V ti[Dim][Dim], ci[Dim][Dim], ui[Dim];
-        for (int a = 0; a < Dim; ++a)
-          for (int b = a; b < Dim; ++b) ti[a][b] = ti[b][a] = of_targets(S::stress + packed_stress_index<Dim>(a, b));
+        load_packed_stress_lanes<Dim>(of_targets, S::stress, ti);
         const V rho_i = of_targets(S::density), inv_rho_i = 1 / rho_i;
         for (int d = 0; d < Dim; ++d) ui[d] = of_targets(S::velocity + d);
         for (int a = 0; a < Dim; ++a)
@@ -101,12 +108,11 @@ void standard_sph_pair_sums_lanes(const ExecSpace& exec, const SlicedPairCache<D
             for (int l = 0; l < W; ++l) ci[a][b][l] = Cspm ? cspm_correction(target[l], a, b) : Real(a == b);
         V ri[Dim][Dim];  // R_i (Eqs. (4.84)-(4.90)), when the artificial stress is on
         M ri_zero = M{} - 1;
-        if constexpr (ArtificialStress::active)
+        if constexpr (ArtificialStress::active) {
+          load_packed_stress_lanes<Dim>(of_targets, S::artificial_stress, ri);
           for (int a = 0; a < Dim; ++a)
-            for (int b = a; b < Dim; ++b) {
-              ri[a][b] = ri[b][a] = of_targets(S::artificial_stress + packed_stress_index<Dim>(a, b));
-              ri_zero = ri_zero & (ri[a][b] == zero);
-            }
+            for (int b = 0; b < Dim; ++b) ri_zero = ri_zero & (ri[a][b] == zero);
+        }
         V acc[Dim], grad[Dim][Dim];
         for (int a = 0; a < Dim; ++a) {
           acc[a] = zero;
@@ -143,8 +149,7 @@ void standard_sph_pair_sums_lanes(const ExecSpace& exec, const SlicedPairCache<D
             for (int b = 0; b < Dim; ++b) grad_new[a][b] = grad[a][b] + du * dwc[b];
           }
           V tj[Dim][Dim];
-          for (int a = 0; a < Dim; ++a)
-            for (int b = a; b < Dim; ++b) tj[a][b] = tj[b][a] = of_sources(S::stress + packed_stress_index<Dim>(a, b));
+          load_packed_stress_lanes<Dim>(of_sources, S::stress, tj);
           for (int a = 0; a < Dim; ++a) {
             acc_new[a] = acc[a];
             if (Cspm) {  // CSPM's difference form of the stress divergence
