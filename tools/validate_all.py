@@ -79,6 +79,28 @@ KNOWN_DISAGREEMENTS = {
         "1.65 s at dx = 0.08 m; the thesis's 1.4 s is at dx = 0.04 m, and Bui et al. find 2 s",
     ("coarse", "collapse_cohesive", "Standard SPH + artificial stress (eps = 0.5): fractures"):
         "one interior gap cell from 0.95 s at dx = 0.08 m (8 nodes across the band)",
+    # The Stress-Particle runs at the thesis's dx = 0.04 m (the --full run of 82a3e94, 2026-12-24/25).
+    # Where the paired nodes lie: tools' own count over the last frame (node pairs closer than dx/2;
+    # "floor": y < 0.2 m, "surface": within 2 dx of the top of their dx-wide column).
+    ("full", "collapse_cohesive", "outside IIB, velocity vector: fractures"):
+        "2 gap cells from 0.40 s and 8 paired nodes from 1.10 s (2 on the floor, 2 at the surface, 4 at x = 3.2 m, "
+        "y = 1.2 m, on the shear band: plastic strain 0.73-0.79, where 90 % of the nodes have under 0.47); none at "
+        "dx = 0.08 m",
+    ("full", "collapse_cohesive", "outside IIB, velocity vector: front height"):
+        "1.46 m (1.56 m at dx = 0.08 m): falling as dx halves, as Standard SPH + AS's does (1.34 -> 1.20 m)",
+    ("full", "collapse_cohesive", "inside SP1: front height"):
+        "1.42 m (1.49 m at dx = 0.08 m): Stress-Particle fronts stand higher than Standard SPH + AS's (1.20 m here; "
+        "thesis 5.5.1, values withheld)",
+    ("full", "collapse_cohesive", "inside SP2: fractures"):
+        "109 paired nodes at 2.5 s (6 at 0.4 s, all on the floor): 42 on the floor (y < 0.2 m), 6 at the surface, 61 "
+        "in a cluster above the toe (x = 3.9-4.3 m, y = 0.2-0.4 m, where the deposit still creeps) and 2 next to the "
+        "left wall; one gap cell from 0.60 s. At dx = 0.08 m: 42 paired nodes, mostly on the floor",
+    ("full", "collapse_cohesive", "inside SP2: front height"): "1.46 m (1.53 m at dx = 0.08 m): as SP1's",
+    ("full", "collapse_cohesive", "inside SP3: fractures"):
+        "as SP2's: 76 paired nodes at 2.5 s, 41 on the floor, 6 at the surface, 29 above the toe (x = 4.0-4.3 m, "
+        "y = 0.2-0.4 m) or by the left wall; one gap cell from 0.65 s",
+    ("full", "collapse_cohesive", "inside SP3: front height"):
+        "1.52 m (1.52 m at dx = 0.08 m): the highest front, as the thesis finds for SP3 (stiffer)",
     # The inside approach (SP1-SP3) at dx = 0.08 m, the thesis's runs being at 0.04 m.
     ("coarse", "collapse_cohesive", "inside SP1: stop time"):
         "not stopped by 2.5 s: the toe (x = 4.5-4.8 m, y < 0.25 m) still slides at 0.1 m/s, 272 nodes above 1 cm/s",
