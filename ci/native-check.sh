@@ -5,9 +5,9 @@
 # reached the compiler, that `spsph info` says so, and that the app gives bitwise the portable
 # build's results, i.e. the digests of the 32 golden runs (tests/golden). The claim checked is
 # CpuArch.cmake's: -march with -ffp-contract=off changes speed, not results. With AVX-512 or AVX2 a
-# build runs the Standard SPH stage loop 8 or 4 nodes at a time (core/LaneSimd.hpp), which the
-# portable build never compiles: its unit tests (the loop and its sliced pair cache against the
-# scalar loop and a brute force) are built and run here too.
+# build runs the Standard SPH stage loop and the Stress-Particle node loop's viscosity 8 or 4 nodes
+# at a time (core/LaneSimd.hpp), which the portable build never compiles: their unit tests (the
+# loops and their sliced pair cache against the scalar loops and brute forces) are built and run here too.
 #
 #   ci/native-check.sh           what .ci/run calls
 set -euo pipefail
@@ -16,7 +16,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 jobs=${SPSPH_JOBS:-$(nproc)}
 roots=$(./ci/bootstrap.sh)
 kokkos_root=$(sed -n 's/^KOKKOS_OPENMP_ROOT=//p' <<<"$roots")
-lane_tests=(TestStandardSphRates TestSlicedPairCache)
+lane_tests=(TestStandardSphRates TestSlicedPairCache TestStressParticleStage TestStressParticleDensity)
 cpu=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo 2>/dev/null | head -n 1)
 
 # check_arch ARCH BUILD_DIR LANES CPU_FLAG: build for -march=ARCH; where this CPU has CPU_FLAG,
@@ -41,7 +41,7 @@ check_arch() {
     grep -q "SIMD lanes *$lanes " <<<"$info" ||
       { echo "native-check: this CPU has $flag but 'spsph info' does not report $lanes SIMD lanes:" >&2; echo "$info" >&2; exit 1; }
   fi
-  echo "== $(grep "SIMD lanes" <<<"$info" | sed 's/^ *//'); the stage loop's unit tests"
+  echo "== $(grep "SIMD lanes" <<<"$info" | sed 's/^ *//'); the lane loops' unit tests"
   for t in "${lane_tests[@]}"; do
     OMP_NUM_THREADS=2 OMP_WAIT_POLICY=passive "$build/tests/$t" --gtest_brief=1 || { echo "native-check: $t failed" >&2; exit 1; }
   done
@@ -56,7 +56,7 @@ check_arch() {
   fi
 }
 
-# This CPU (on an AVX-512 CPU: the stage loop 8 nodes at a time), then x86-64-v3 (AVX2: 4 at a time).
+# This CPU (on an AVX-512 CPU: the lane loops 8 nodes at a time), then x86-64-v3 (AVX2: 4 at a time).
 check_arch native build/native-check 8 avx512f
 if grep -qw avx2 /proc/cpuinfo 2>/dev/null; then
   check_arch x86-64-v3 build/v3-check 4 avx2

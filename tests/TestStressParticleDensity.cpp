@@ -15,6 +15,7 @@
 #include <spsph/kernels/NeighbourList.hpp>
 #include <spsph/kernels/PairKernelCache.hpp>
 #include <spsph/kernels/ShepardInterpolation.hpp>
+#include <spsph/kernels/SlicedPairCache.hpp>
 #include <spsph/kernels/StressParticleDensity.hpp>
 #include <spsph/solver/StressParticleSolver.hpp>
 
@@ -107,6 +108,17 @@ TYPED_TEST(StressParticleDensityTest, NodeRateMatchesBruteForceAndCompressionRai
     const Real ref = -rho(i) * divergence;
     ASSERT_NEAR(r(i), ref, 1e-10 * (1 + std::abs(ref))) << "node " << i;
   }
+  // Over a SlicedPairCache of the same list (the phase's cache where the build has SIMD lanes):
+  // the same pairs in the same order, so bitwise the same rates.
+  spsph::SlicedPairCache<Dim, MS> sliced;
+  spsph::update_sliced_pair_cache(exec, list, nodes.position, nodes.position, kernel, sliced);
+  spsph::ScalarField<MS> rate_sliced("rate_sliced", n);
+  spsph::node_continuity_density_rate(exec, list, sliced, nodes.velocity, nodes.mass, nodes.density,
+                                      UniformDivergenceWall<Dim>{wall_divergence}, rate_sliced);
+  const auto rs = spsph::test::to_host(rate_sliced);
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < n; ++i) differ += rs(i) != r(i) || std::signbit(rs(i)) != std::signbit(r(i));
+  EXPECT_EQ(differ, 0u);
 }
 
 TYPED_TEST(StressParticleDensityTest, StressPointsTakeTheirOwnersOrTheInterpolatedDensity) {

@@ -300,7 +300,30 @@ class StressParticleStageTest : public ::testing::Test {
     spsph::stress_particle_point_stage(exec, s.point_to_nodes, point_pairs, node_set, node_volumes.volume,
                                        points.stress, points.plastic_strain, material, stage_time, sp_velocity,
                                        stress_rate, plastic_rate);
+    // The node loop over a SlicedPairCache of the node -> node list (where this build has SIMD lanes,
+    // the AV 8 or 4 nodes at a time; else the scalar loop over the sliced layout): bitwise the same
+    // node stress and acceleration, signs of zero included.
+    spsph::SlicedPairCache<D, MS> sliced;
+    spsph::update_sliced_pair_cache(exec, s.node_to_nodes, nodes.position, nodes.position, kernel, sliced);
+    Stress node_stress_sliced("fused.node_stress_sliced", n);
+    spsph::VectorField<D, MS> acceleration_sliced("fused.acceleration_sliced", n);
+    Kokkos::deep_copy(node_stress_sliced, 7.0);
+    Kokkos::deep_copy(acceleration_sliced, 7.0);
+    spsph::stress_particle_node_stage(exec, s.node_to_points, node_pairs, s.node_to_nodes, sliced, node_set,
+                                      spsph::stress_carriers(points.mass, points.density, point_volumes, points.stress),
+                                      constraints_for(s, c), parameters(c, material), node_stress_sliced,
+                                      acceleration_sliced);
     exec.fence();
+    const auto bitwise_differences = [](const std::vector<Real>& a, const std::vector<Real>& b) {
+      std::size_t differ = a.size() == b.size() ? 0 : a.size() + b.size();
+      for (std::size_t k = 0; k < a.size() && k < b.size(); ++k)
+        differ += a[k] != b[k] || std::signbit(a[k]) != std::signbit(b[k]);
+      return differ;
+    };
+    EXPECT_EQ(bitwise_differences(flatten(acceleration_sliced), flatten(acceleration)), 0u)
+        << c.name << ": acceleration over the sliced node pairs";
+    EXPECT_EQ(bitwise_differences(flatten(node_stress_sliced), flatten(node_stress)), 0u)
+        << c.name << ": node stress over the sliced node pairs";
     return {flatten(node_stress), flatten(acceleration), flatten(sp_velocity), flatten(stress_rate),
             flatten(plastic_rate)};
   }

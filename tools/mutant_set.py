@@ -78,8 +78,8 @@ MUTANTS = [
     {
         "id": 'soil_continuity_erratum',
         "file": 'kernels/include/spsph/kernels/StressParticleDensity.hpp',
-        "old": 'for (int d = 0; d < Dim; ++d) divergence += volume * (velocity(j, d) - u_i[d]) * grad_w(k, d);',
-        "new": 'for (int d = 0; d < Dim; ++d) divergence += volume * (u_i[d] - velocity(j, d)) * grad_w(k, d);',
+        "old": 'for (int d = 0; d < Dim; ++d) divergence += volume * (velocity(j, d) - u_i[d]) * dw[d];',
+        "new": 'for (int d = 0; d < Dim; ++d) divergence += volume * (u_i[d] - velocity(j, d)) * dw[d];',
         "breaks": 'Stress-Particle node continuity with (u_i - u_k), the sign printed in Eqs. (8.33)-(8.34)',
     },
     {

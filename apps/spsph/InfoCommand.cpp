@@ -43,9 +43,9 @@ int run_info(const InfoOptions& options, std::ostream& out) {
   out << "spsph " << info.spsph_version << " (" << info.build_type << ", " << info.compiler << ")\n"
       << "  compiled for    " << info.cpu_target << "\n"
       << "  SIMD lanes      " << info.simd_lanes
-      << (info.simd_lanes > 1
-              ? " (the Standard SPH stage loop, " + std::to_string(info.simd_lanes) + " nodes at a time)"
-              : std::string(" (scalar loops)"))
+      << (info.simd_lanes > 1 ? " (the Standard SPH stage loop and the Stress-Particle node loop's viscosity, " +
+                                    std::to_string(info.simd_lanes) + " nodes at a time)"
+                              : std::string(" (scalar loops)"))
       << "\n"
       << "  Kokkos          " << info.kokkos_version << "\n"
       << "  Kokkos backends " << join(info.kokkos_backends, ", ") << "\n"

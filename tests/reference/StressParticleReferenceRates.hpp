@@ -50,9 +50,23 @@ void compute_stress_particle_node_rates(
           accumulate_momentum_pair<Dim>(stress_only, si, sj, rho_i, sp_density(j), sp_mass(j), none, pair.xij,
                                         pair.r * pair.r, dw, corrected_gradient<Dim>(dw, cspm_correction, i), acc);
         }
-        if (use_av)
-          accumulate_node_viscosity<Dim>(viscosity_only, to_nodes, node_pairs, node_velocity, node_mass, node_density,
-                                         i, acc);
+        if (use_av) {  // accumulate_momentum_pair with zero stresses over every node pair but j = i
+          const Real zero[Dim][Dim] = {};
+          for (int k = to_nodes.begin(i); k < to_nodes.end(i); ++k) {
+            const int j = to_nodes.neighbour(k);
+            if (j == i) continue;
+            Vec<Dim> uij, xij, dw;
+            Real r2 = 0;
+            for (int d = 0; d < Dim; ++d) {
+              uij[d] = node_velocity(i, d) - node_velocity(j, d);
+              xij[d] = node_pairs.xij(k, d);
+              dw[d] = node_pairs.grad_w(k, d);
+              r2 += xij[d] * xij[d];
+            }
+            accumulate_momentum_pair<Dim>(viscosity_only, zero, zero, rho_i, node_density(j), node_mass(j), uij, xij,
+                                          r2, dw, dw, acc);
+          }
+        }
         finish_acceleration<Dim>(params, node_velocity, i, acc);
         for (int a = 0; a < Dim; ++a) acceleration(i, a) = acc[a];
       });

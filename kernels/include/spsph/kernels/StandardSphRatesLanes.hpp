@@ -17,9 +17,10 @@
 #include <spsph/kernels/ArtificialStress.hpp>
 #include <spsph/kernels/MomentumRate.hpp>
 #include <spsph/kernels/SlicedPairCache.hpp>
+#include <spsph/kernels/SlicedPairLanes.hpp>
 #include <spsph/kernels/StandardSphSources.hpp>
+#include <spsph/kernels/ViscosityLanes.hpp>
 
-#include <cstring>
 #include <stdexcept>
 
 namespace spsph::detail {
@@ -61,39 +62,21 @@ void standard_sph_pair_sums_lanes(const ExecSpace& exec, const SlicedPairCache<D
   using V = simd::Reals;
   using M = simd::Masks;
   using S = StandardSphSources<Dim, MemorySpace>;
-  constexpr int L = SlicedPairCache<Dim, MemorySpace>::lanes;  // targets per group of the cache
-  constexpr int W = simd::lanes;                               // targets per pass: a group in L / W parts
-  static_assert(L % W == 0, "a group of the cache splits into whole passes");
-  const int n = static_cast<int>(cache.targets);
-  const int groups = static_cast<int>(cache.num_groups());
+  using Lanes = SlicedPairLanes<Dim, MemorySpace>;
+  constexpr int W = Lanes::W;
+  const Lanes lanes(cache);
   const Real* const rows = sources.rows.data();
   const int width = static_cast<int>(sources.rows.extent(1));
-  const auto group_offset = cache.group_offset;
-  const auto group_rows = cache.group_rows;
-  const auto count = cache.count;
-  const int* const neighbour = cache.neighbour.data();
-  const Real* const xij = cache.xij.data();
-  const Real* const grad_w = cache.grad_w.data();
-  const Real* const w_pair = cache.w_pair.data();  // W_ij, for the artificial stress
   if (ArtificialStress::active && cache.w_pair.extent(0) < cache.capacity_rows())
     throw std::invalid_argument(
         "compute_standard_sph_rates: the artificial stress over a sliced pair cache needs its W_ij "
         "(update_sliced_pair_cache with_values)");
-  // The viscosity's constants, rounded as artificial_viscosity rounds them.
-  const Real h = params.smoothing_length, h2 = Real(0.01) * h * h;
-  const Real minus_alpha_c = -params.av_alpha * params.sound_speed, beta = params.av_beta;
+  const ViscosityLanes viscosity(params);
   Kokkos::parallel_for(
-      "spsph::standard_sph_rates_lanes", Kokkos::RangePolicy<ExecSpace>(exec, 0, groups * (L / W)),
-      [=](const int pass) {
+      "spsph::standard_sph_rates_lanes", Kokkos::RangePolicy<ExecSpace>(exec, 0, lanes.passes()), [=](const int p) {
         const V zero = {};
-        const int g = pass / (L / W), lane0 = pass % (L / W) * W;  // group g's lanes lane0 .. lane0 + W - 1
-        const int i0 = g * L + lane0;
-        int target[W];  // the lane's target, or the last one for lanes past the end (read, never finished)
-        M length;
-        for (int l = 0; l < W; ++l) {
-          target[l] = i0 + l < n ? i0 + l : n - 1;
-          length[l] = count(i0 + l);
-        }
+        const typename Lanes::Pass pass = lanes.pass(p);
+        const int(&target)[W] = pass.target;  // lanes past the last target read it, never finish it
         auto of_targets = [&](int column) {
           V v;
           for (int l = 0; l < W; ++l) v[l] = rows[target[l] * width + column];
@@ -118,16 +101,13 @@ void standard_sph_pair_sums_lanes(const ExecSpace& exec, const SlicedPairCache<D
           acc[a] = zero;
           for (int b = 0; b < Dim; ++b) grad[a][b] = zero;
         }
-        const int first_row = group_offset(g), used = group_rows(g);
-        for (int r = 0; r < used; ++r) {
-          const int row = first_row + r;
+        for (int r = 0; r < pass.rows; ++r) {
           V dw[Dim], x[Dim];
-          for (int d = 0; d < Dim; ++d) {
-            std::memcpy(&dw[d], grad_w + (row * Dim + d) * L + lane0, sizeof(V));
-            std::memcpy(&x[d], xij + (row * Dim + d) * L + lane0, sizeof(V));
-          }
+          lanes.load_row(pass, r, x, dw);
+          int j[W];
+          lanes.load_neighbours(pass, r, j);
           const Real* source[W];
-          for (int l = 0; l < W; ++l) source[l] = rows + neighbour[row * L + lane0 + l] * width;
+          for (int l = 0; l < W; ++l) source[l] = rows + j[l] * width;
           auto of_sources = [&](int column) {
             V v;
             for (int l = 0; l < W; ++l) v[l] = source[l][column];
@@ -159,16 +139,13 @@ void standard_sph_pair_sums_lanes(const ExecSpace& exec, const SlicedPairCache<D
               for (int b = 0; b < Dim; ++b) acc_new[a] += m_j * (ti[a][b] + tj[a][b]) * dw[b];
             }
           }
-          {  // artificial_viscosity (MomentumRate.hpp), its early return on u_ij . x_ij = 0 as a select
+          {  // the artificial viscosity (Eqs. (4.70)-(4.73))
             V u_dot_x = zero;
             for (int d = 0; d < Dim; ++d) u_dot_x += uij[d] * x[d];
-            const V approach = Real(0.5) * (u_dot_x - simd::abs(u_dot_x));
-            const V phi = h * approach / (r2 + h2);
-            const V pi_ij = (minus_alpha_c * phi + beta * phi * phi) / (Real(0.5) * (rho_i + of_sources(S::density)));
-            const V pi = u_dot_x == zero ? zero : pi_ij;
+            const V pi = viscosity(u_dot_x, r2, rho_i, of_sources(S::density));
             for (int a = 0; a < Dim; ++a) acc_new[a] -= m_j * pi * dw[a];
           }
-          const M has_pair = length > (M{} + r);     // the lanes whose target has an r-th pair
+          const M has_pair = pass.has_pair(r);
           if constexpr (ArtificialStress::active) {  // Eq. (4.82), as ArtificialStressPairs::accumulate
             V rsum[Dim][Dim];
             M zero_r = ri_zero;
@@ -178,9 +155,7 @@ void standard_sph_pair_sums_lanes(const ExecSpace& exec, const SlicedPairCache<D
                 rsum[a][b] = ri[a][b] + rj;
                 zero_r = zero_r & (rj == zero);
               }
-            V w_ij;
-            std::memcpy(&w_ij, w_pair + row * L + lane0, sizeof(V));
-            const V f = w_ij * artificial_stress.inv_w_ref;
+            const V f = lanes.load_values(pass, r) * artificial_stress.inv_w_ref;
             const M tensile = has_pair & ~zero_r & (f > zero);  // skipped when both R vanish or f = 0
             bool any = false;
             for (int l = 0; l < W; ++l) any = any || tensile[l] != 0;
@@ -198,7 +173,7 @@ void standard_sph_pair_sums_lanes(const ExecSpace& exec, const SlicedPairCache<D
             for (int b = 0; b < Dim; ++b) grad[a][b] = has_pair ? grad_new[a][b] : grad[a][b];
           }
         }
-        for (int l = 0; l < W && i0 + l < n; ++l) {
+        for (int l = 0; l < pass.lanes_in_use; ++l) {
           Real acc_l[Dim], grad_l[Dim][Dim];
           Vec<Dim> ui_l;
           for (int a = 0; a < Dim; ++a) {
@@ -206,7 +181,7 @@ void standard_sph_pair_sums_lanes(const ExecSpace& exec, const SlicedPairCache<D
             ui_l[a] = ui[a][l];
             for (int b = 0; b < Dim; ++b) grad_l[a][b] = grad[a][b][l];
           }
-          finish(i0 + l, rho_i[l], ui_l, acc_l, grad_l);
+          finish(pass.first + l, rho_i[l], ui_l, acc_l, grad_l);
         }
       });
 }

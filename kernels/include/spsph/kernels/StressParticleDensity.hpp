@@ -22,30 +22,39 @@
 #include <spsph/core/Types.hpp>
 #include <spsph/kernels/InterpolationWeights.hpp>
 #include <spsph/kernels/NeighbourList.hpp>
-#include <spsph/kernels/PairKernelCache.hpp>
+#include <spsph/kernels/PairGradients.hpp>
+
+#include <stdexcept>
 
 namespace spsph {
 
-/// d rho_i / dt of every node over its node -> node pairs (kernel data `pairs`, the list's order);
+/// d rho_i / dt of every node over its node -> node pairs with grad W != 0, in the list's order
+/// (`pairs`: a PairKernelCache or a SlicedPairCache, read through pair_gradients, PairGradients.hpp;
+/// a pair with grad W = 0 would add a zero, which cannot change a sum that starts at +0);
 /// `boundary.point_velocity_gradient(i, u_i, grad)` adds the dummy nodes' terms (NoBoundary: none).
-template <class ExecSpace, int Dim, class MemorySpace, class Boundary>
+template <class ExecSpace, int Dim, class MemorySpace, class Pairs, class Boundary>
 void node_continuity_density_rate(const ExecSpace& exec, const NeighbourList<MemorySpace>& node_to_nodes,
-                                  const PairKernelCache<Dim, MemorySpace>& pairs,
-                                  const VectorField<Dim, MemorySpace>& velocity,
+                                  const Pairs& pairs, const VectorField<Dim, MemorySpace>& velocity,
                                   const nondeduced_t<ScalarField<MemorySpace>>& mass,
                                   const nondeduced_t<ScalarField<MemorySpace>>& density, const Boundary& boundary,
                                   const nondeduced_t<ScalarField<MemorySpace>>& density_rate) {
-  const auto grad_w = pairs.grad_w;
+  const auto gradients = pair_gradients(pairs);
+  if (!gradients.matches(node_to_nodes))
+    throw std::invalid_argument("node_continuity_density_rate: the pair cache does not match the node -> node list");
   Kokkos::parallel_for(
       "spsph::node_continuity_density_rate", Kokkos::RangePolicy<ExecSpace>(exec, 0, node_to_nodes.num_targets()),
       KOKKOS_LAMBDA(const int i) {
         Real u_i[Dim];
         for (int d = 0; d < Dim; ++d) u_i[d] = velocity(i, d);
         Real divergence = 0;
-        for (int k = node_to_nodes.begin(i); k < node_to_nodes.end(i); ++k) {
-          const int j = node_to_nodes.neighbour(k);
+        const PairEntries entries = gradients.entries(node_to_nodes, i);
+        for (int k = entries.first; k < entries.last; k += entries.step) {
+          int j;
+          Vec<Dim> xij, dw;
+          Real r2;
+          if (!gradients.load(node_to_nodes, i, k, j, xij, r2, dw)) continue;
           const Real volume = mass(j) / density(j);
-          for (int d = 0; d < Dim; ++d) divergence += volume * (velocity(j, d) - u_i[d]) * grad_w(k, d);
+          for (int d = 0; d < Dim; ++d) divergence += volume * (velocity(j, d) - u_i[d]) * dw[d];
         }
         Real wall[Dim][Dim] = {};
         boundary.point_velocity_gradient(i, u_i, wall);

@@ -24,8 +24,11 @@
 #include <spsph/kernels/MomentumRate.hpp>
 #include <spsph/kernels/NeighbourList.hpp>
 #include <spsph/kernels/NodeConstraints.hpp>
+#include <spsph/kernels/PairGradients.hpp>
 #include <spsph/kernels/PairKernelCache.hpp>
 #include <spsph/kernels/ParticleViews.hpp>
+#include <spsph/kernels/StagePairCache.hpp>
+#include <spsph/kernels/StressParticleStageLanes.hpp>
 #include <spsph/kernels/StressRate.hpp>
 #include <spsph/kernels/TransposedPairs.hpp>
 #include <spsph/kernels/VelocityGradient.hpp>
@@ -203,103 +206,164 @@ void refresh_transfer_pairs_both_ways(
       });
 }
 
-/// Artificial viscosity (Eqs. (4.71)-(4.73)) between node i and its node neighbours, which carry
-/// the velocity, over the pair kernel data of the node -> node list; `viscosity_only` has the AV
-/// constants (its stress terms see zero stresses).
+/// Artificial viscosity (Eqs. (4.70)-(4.73), with the sign erratum of MomentumRate.hpp) between
+/// node i and its node neighbours, which carry the velocity: acc -= m_j Pi_ij grad W_ij over the
+/// node -> node list's pairs with grad W != 0, in the list's order. `pairs` is a PairGradients
+/// source (PairGradients.hpp: a PairKernelCache or a SlicedPairCache read as one), `params` the
+/// stage's AV constants. The same operations as the Standard SPH stage loop's viscosity, and as
+/// the loop over 8 or 4 nodes at a time (StressParticleStageLanes.hpp), so both give bitwise this.
 template <int Dim, class List, class Pairs, class Velocities, class Scalars>
-KOKKOS_INLINE_FUNCTION void accumulate_node_viscosity(const MomentumParameters<Dim>& viscosity_only,
-                                                      const List& to_nodes, const Pairs& pairs,
-                                                      const Velocities& node_velocity, const Scalars& node_mass,
-                                                      const Scalars& node_density, int i, Real (&acc)[Dim]) {
-  const Real zero[Dim][Dim] = {};
+KOKKOS_INLINE_FUNCTION void accumulate_node_viscosity(const MomentumParameters<Dim>& params, const List& to_nodes,
+                                                      const Pairs& pairs, const Velocities& node_velocity,
+                                                      const Scalars& node_mass, const Scalars& node_density, int i,
+                                                      Real (&acc)[Dim]) {
   const Real rho_i = node_density(i);
-  for (int k = to_nodes.begin(i); k < to_nodes.end(i); ++k) {
-    const int j = to_nodes.neighbour(k);
-    if (j == i) continue;
-    Vec<Dim> uij, xij, dw;
-    Real r2 = 0;
-    for (int d = 0; d < Dim; ++d) {
-      uij[d] = node_velocity(i, d) - node_velocity(j, d);
-      xij[d] = pairs.xij(k, d);
-      dw[d] = pairs.grad_w(k, d);
-      r2 += xij[d] * xij[d];
-    }
-    accumulate_momentum_pair<Dim>(viscosity_only, zero, zero, rho_i, node_density(j), node_mass(j), uij, xij, r2, dw,
-                                  dw, acc);
+  const PairEntries entries = pairs.entries(to_nodes, i);
+  for (int k = entries.first; k < entries.last; k += entries.step) {
+    int j;
+    Vec<Dim> xij, dw;
+    Real r2;
+    if (!pairs.load(to_nodes, i, k, j, xij, r2, dw)) continue;  // j = i, or beyond the support
+    Real u_dot_x = 0;
+    for (int d = 0; d < Dim; ++d) u_dot_x += (node_velocity(i, d) - node_velocity(j, d)) * xij[d];
+    const Real pi = artificial_viscosity(u_dot_x, r2, params.smoothing_length, params.sound_speed, rho_i,
+                                         node_density(j), params.av_alpha, params.av_beta);
+    const Real m_j = node_mass(j);
+    for (int a = 0; a < Dim; ++a) acc[a] -= m_j * pi * dw[a];
   }
 }
 
+namespace detail {
+
+/// The node loop's terms of node i other than the AV over its node pairs:
+///   stress_sums: sigma_i = sum phi_ij sigma_j with the zero-stress constraints (stored), and acc,
+///     the momentum sum over its stress-point pairs, in one pass: node i's own stress enters only
+///     through sum_j m_j grad W_ij (symmetric form) or sum_j V_j grad~W_ij (CSPM form), so it is
+///     applied after the pass;
+///   finish: the boundary's terms, the body force and damping, and the store.
+/// Shared by the scalar node loop and the one over 8 or 4 nodes at a time.
+template <int Dim, class MemorySpace, class StressView, class Boundary>
+struct StressParticleNodeTerms {
+  NeighbourList<MemorySpace> to_points;
+  InterpolationWeights<MemorySpace> phi;
+  Kokkos::View<Real* [Dim], Kokkos::LayoutRight, MemorySpace> grad_w;  // corrected with CSPM
+  ScalarField<MemorySpace> sp_mass, sp_volume, sp_mass_over_density2;
+  StressView sp_stress;
+  NodeConstraints<Dim, MemorySpace> constraints;
+  StressView node_stress;
+  VectorField<Dim, MemorySpace> node_velocity;
+  ScalarField<MemorySpace> node_density;
+  VectorField<Dim, MemorySpace> acceleration;
+  MomentumParameters<Dim> params, wall_params;  // wall_params: boundary pairs, symmetric form with AV
+  Boundary boundary;
+
+  KOKKOS_INLINE_FUNCTION void stress_sums(int i, Real (&si)[Dim][Dim], Real (&acc)[Dim]) const {
+    constexpr int ncomp = StressLayout<Dim>::count;
+    const bool cspm = params.cspm;
+    // One pass: sigma_i = sum phi sigma_j; S = sum c_j grad W (c_j = m_j, or V_j with CSPM);
+    // F = sum f_j sigma_j . grad W (f_j = m_j / rho_j^2, or V_j with CSPM).
+    Real sigma[ncomp] = {};
+    Real sum_grad[Dim] = {};
+    Real sj[Dim][Dim];
+    for (int a = 0; a < Dim; ++a) acc[a] = 0;
+    for (int k = to_points.begin(i); k < to_points.end(i); ++k) {
+      const int j = to_points.neighbour(k);
+      for (int c = 0; c < ncomp; ++c) sigma[c] += phi(k) * sp_stress(j, c);
+      const Real c_j = cspm ? sp_volume(j) : sp_mass(j);
+      const Real f_j = cspm ? sp_volume(j) : sp_mass_over_density2(j);
+      load_stress_matrix<Dim>(sp_stress, j, sj);
+      for (int b = 0; b < Dim; ++b) sum_grad[b] += c_j * grad_w(k, b);
+      for (int a = 0; a < Dim; ++a)
+        for (int b = 0; b < Dim; ++b) acc[a] += f_j * sj[a][b] * grad_w(k, b);
+    }
+    if (constraints.any) {
+      const std::uint32_t mask = constraints.zero_stress_mask(i);
+      for (int c = 0; c < ncomp; ++c)
+        if (mask & (1u << c)) sigma[c] = 0;
+    }
+    for (int c = 0; c < ncomp; ++c) node_stress(i, c) = sigma[c];
+    load_stress_matrix<Dim>(node_stress, i, si);
+    const Real rho_i = node_density(i);
+    // Symmetric (4.152): sum m_j (si / rho_i^2 + sj / rho_j^2) . dW; CSPM: (1/rho_i) sum V_j (sj - si) . dW~.
+    const Real self = cspm ? Real(-1) : 1 / (rho_i * rho_i), scale = cspm ? 1 / rho_i : Real(1);
+    for (int a = 0; a < Dim; ++a) {
+      Real own = 0;
+      for (int b = 0; b < Dim; ++b) own += si[a][b] * sum_grad[b];
+      acc[a] = scale * acc[a] + (cspm ? scale * self : self) * own;
+    }
+  }
+
+  KOKKOS_INLINE_FUNCTION void finish(int i, const Real (&si)[Dim][Dim], Real (&acc)[Dim]) const {
+    Vec<Dim> ui;
+    for (int d = 0; d < Dim; ++d) ui[d] = node_velocity(i, d);
+    boundary.node_momentum(wall_params, i, si, node_density(i), ui, acc);
+    finish_acceleration<Dim>(params, ui, acc);
+    for (int a = 0; a < Dim; ++a) acceleration(i, a) = acc[a];
+  }
+};
+
+}  // namespace detail
+
 /// Node loop of a stage: writes the transferred node stress (with the zero-stress constraints
-/// applied) and the node acceleration, in one pass over the stress-point pairs: the node's own
-/// stress enters the momentum sum only through sum_j m_j grad W_ij (symmetric form) or
-/// sum_j V_j grad~W_ij (CSPM form), so it can be applied after the pass. `node_pairs` (the node ->
-/// node list's kernel data) is only read when AV is on. `points.volumes` must hold
-/// update_particle_volumes of points.mass and points.density (m_j / rho_j^2 and V_j per pair).
-template <class ExecSpace, int Dim, class MemorySpace, class StressView, class Boundary = NoBoundary<Dim>>
-void stress_particle_node_stage(
-    const ExecSpace& exec, const NeighbourList<MemorySpace>& to_points,
-    const TransferPairCache<Dim, MemorySpace>& pairs, const NeighbourList<MemorySpace>& node_to_nodes,
-    const PairKernelCache<Dim, MemorySpace>& node_pairs, const MovingParticles<Dim, MemorySpace>& nodes,
-    const StressCarriers<StressView, MemorySpace>& points, const NodeConstraints<Dim, MemorySpace>& constraints,
-    const MomentumParameters<Dim>& params, const StressView& node_stress,
-    const nondeduced_t<VectorField<Dim, MemorySpace>>& acceleration, const Boundary& boundary = Boundary{}) {
+/// applied) and the node acceleration: the momentum sum over the stress-point pairs
+/// (StressParticleNodeTerms), the AV over the node pairs, the boundary and body forces.
+/// `node_pairs` (the node -> node list's kernel data: a PairKernelCache, or a SlicedPairCache, over
+/// which builds with SIMD lanes take the AV 8 or 4 nodes at a time) is only read when AV is on.
+/// `points.volumes` must hold update_particle_volumes of points.mass and points.density (m_j / rho_j^2
+/// and V_j per pair).
+template <class ExecSpace, int Dim, class MemorySpace, class NodePairs, class StressView,
+          class Boundary = NoBoundary<Dim>>
+void stress_particle_node_stage(const ExecSpace& exec, const NeighbourList<MemorySpace>& to_points,
+                                const TransferPairCache<Dim, MemorySpace>& pairs,
+                                const NeighbourList<MemorySpace>& node_to_nodes, const NodePairs& node_pairs,
+                                const MovingParticles<Dim, MemorySpace>& nodes,
+                                const StressCarriers<StressView, MemorySpace>& points,
+                                const NodeConstraints<Dim, MemorySpace>& constraints,
+                                const MomentumParameters<Dim>& params, const StressView& node_stress,
+                                const nondeduced_t<VectorField<Dim, MemorySpace>>& acceleration,
+                                const Boundary& boundary = Boundary{}) {
+  MomentumParameters<Dim> wall_params = params;  // boundary pairs: symmetric form with AV
+  wall_params.cspm = false;
+  const detail::StressParticleNodeTerms<Dim, MemorySpace, StressView, Boundary> terms{
+      to_points,
+      pairs.phi,
+      params.cspm ? pairs.grad_w_cspm : pairs.grad_w,
+      points.mass,
+      points.volumes.volume,
+      points.volumes.mass_over_density2,
+      points.stress,
+      constraints,
+      node_stress,
+      nodes.velocity,
+      nodes.density,
+      acceleration,
+      params,
+      wall_params,
+      boundary};
+  const bool use_av = params.av_alpha > 0 || params.av_beta > 0;
+  const auto node_gradients = pair_gradients(node_pairs);
+  if (use_av && !node_gradients.matches(node_to_nodes))
+    throw std::invalid_argument("stress_particle_node_stage: the node pair cache does not match the node -> node list");
+#if SPSPH_LANE_SIMD
+  if constexpr (runs_on_host<ExecSpace>() && is_sliced_pair_cache<NodePairs>) {
+    if (use_av) {
+      detail::stress_particle_node_stage_lanes(exec, node_pairs, nodes, params, terms);
+      return;
+    }
+  }
+#endif
   const auto node_velocity = nodes.velocity;
   const auto node_mass = nodes.mass;
   const auto node_density = nodes.density;
-  const auto sp_mass = points.mass;
-  const auto sp_volume = points.volumes.volume;
-  const auto sp_mass_over_density2 = points.volumes.mass_over_density2;
-  const auto sp_stress = points.stress;
-  MomentumParameters<Dim> viscosity_only = params;  // AV alone over node-node pairs (zero stresses)
-  viscosity_only.cspm = false;
-  const MomentumParameters<Dim> wall_params = viscosity_only;  // boundary pairs: symmetric form with AV
-  const bool use_av = params.av_alpha > 0 || params.av_beta > 0;
-  const bool constrained = constraints.any, cspm = params.cspm;
-  constexpr int ncomp = StressLayout<Dim>::count;
-  const auto phi = pairs.phi;
-  const auto grad_w = cspm ? pairs.grad_w_cspm : pairs.grad_w;
   Kokkos::parallel_for(
       "spsph::stress_particle_node_stage", Kokkos::RangePolicy<ExecSpace>(exec, 0, node_velocity.extent(0)),
       KOKKOS_LAMBDA(const int i) {
-        // One pass: sigma_i = sum phi sigma_j; S = sum c_j grad W (c_j = m_j, or V_j with CSPM);
-        // F = sum f_j sigma_j . grad W (f_j = m_j / rho_j^2, or V_j with CSPM).
-        Real sigma[ncomp] = {};
-        Real sum_grad[Dim] = {}, acc[Dim] = {};
-        Real sj[Dim][Dim];
-        for (int k = to_points.begin(i); k < to_points.end(i); ++k) {
-          const int j = to_points.neighbour(k);
-          for (int c = 0; c < ncomp; ++c) sigma[c] += phi(k) * sp_stress(j, c);
-          const Real c_j = cspm ? sp_volume(j) : sp_mass(j);
-          const Real f_j = cspm ? sp_volume(j) : sp_mass_over_density2(j);
-          load_stress_matrix<Dim>(sp_stress, j, sj);
-          for (int b = 0; b < Dim; ++b) sum_grad[b] += c_j * grad_w(k, b);
-          for (int a = 0; a < Dim; ++a)
-            for (int b = 0; b < Dim; ++b) acc[a] += f_j * sj[a][b] * grad_w(k, b);
-        }
-        if (constrained) {
-          const std::uint32_t mask = constraints.zero_stress_mask(i);
-          for (int c = 0; c < ncomp; ++c)
-            if (mask & (1u << c)) sigma[c] = 0;
-        }
-        for (int c = 0; c < ncomp; ++c) node_stress(i, c) = sigma[c];
-        Real si[Dim][Dim];
-        load_stress_matrix<Dim>(node_stress, i, si);
-        const Real rho_i = node_density(i);
-        // Symmetric (4.152): sum m_j (si / rho_i^2 + sj / rho_j^2) . dW; CSPM: (1/rho_i) sum V_j (sj - si) . dW~.
-        const Real self = cspm ? Real(-1) : 1 / (rho_i * rho_i), scale = cspm ? 1 / rho_i : Real(1);
-        for (int a = 0; a < Dim; ++a) {
-          Real own = 0;
-          for (int b = 0; b < Dim; ++b) own += si[a][b] * sum_grad[b];
-          acc[a] = scale * acc[a] + (cspm ? scale * self : self) * own;
-        }
+        Real si[Dim][Dim], acc[Dim];
+        terms.stress_sums(i, si, acc);
         if (use_av)
-          accumulate_node_viscosity<Dim>(viscosity_only, node_to_nodes, node_pairs, node_velocity, node_mass,
-                                         node_density, i, acc);
-        Vec<Dim> ui;
-        for (int d = 0; d < Dim; ++d) ui[d] = node_velocity(i, d);
-        boundary.node_momentum(wall_params, i, si, rho_i, ui, acc);
-        finish_acceleration<Dim>(params, node_velocity, i, acc);
-        for (int a = 0; a < Dim; ++a) acceleration(i, a) = acc[a];
+          accumulate_node_viscosity<Dim>(params, node_to_nodes, node_gradients, node_velocity, node_mass, node_density,
+                                         i, acc);
+        terms.finish(i, si, acc);
       });
 }
 

@@ -21,7 +21,7 @@
 #include <spsph/kernels/NodeConstraints.hpp>
 #include <spsph/kernels/ParticleShifting.hpp>
 #include <spsph/kernels/PositionUpdate.hpp>
-#include <spsph/kernels/SlicedPairCache.hpp>
+#include <spsph/kernels/StagePairCache.hpp>
 #include <spsph/kernels/StandardSphRates.hpp>
 #include <spsph/kernels/StressRate.hpp>
 #include <spsph/kernels/VelocityGradient.hpp>
@@ -48,11 +48,9 @@ class StandardSphPhase : public PhaseOutput<Dim, typename ExecSpace::memory_spac
   using Vector = VectorField<Dim, memory_space>;
   using Scalar = ScalarField<memory_space>;
   using Fields = ParticleFieldViews<Dim, memory_space>;
-  /// The per-step pair data of the stage loop: 8 targets' pairs side by side where this build runs
-  /// the loop 8 targets at a time (SPSPH_LANE_SIMD, host threads), else in the list's own order
-  /// (where the sliced layout alone measured slower: its fill costs more than the loop saves).
-  using PairCache = std::conditional_t<SPSPH_LANE_SIMD && runs_on_host<ExecSpace>(), SlicedPairCache<Dim, memory_space>,
-                                       PairKernelCache<Dim, memory_space>>;
+  /// The per-step pair data of the stage loop (StagePairCache.hpp: 8 targets' pairs side by side
+  /// where this build runs the loop 8 or 4 targets at a time, else in the list's own order).
+  using PairCache = StagePairCache<ExecSpace, Dim>;
 
   StandardSphPhase(NodeSet<Dim, memory_space> nodes, const Material& material, const Kernel& kernel,
                    const StandardSphSettings<Dim>& settings, NodeConstraints<Dim, memory_space> constraints)
@@ -275,7 +273,7 @@ class StandardSphPhase : public PhaseOutput<Dim, typename ExecSpace::memory_spac
   /// W_ij in the pair cache: for XSPH's next move, and for the artificial stress's f_ij where the
   /// stage loop reads it from the sliced cache (the scalar loop evaluates it per tensile pair).
   bool pair_values_needed() const {
-    const bool sliced = std::is_same_v<PairCache, SlicedPairCache<Dim, memory_space>>;
+    constexpr bool sliced = is_sliced_pair_cache<PairCache>;
     return settings_.xsph_epsilon > 0 || (sliced && Dim <= 2 && settings_.artificial_stress_epsilon > 0);
   }
 

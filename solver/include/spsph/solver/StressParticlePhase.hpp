@@ -43,8 +43,8 @@
 #include <spsph/kernels/IsolatedNodes.hpp>
 #include <spsph/kernels/NeighbourList.hpp>
 #include <spsph/kernels/NodeConstraints.hpp>
-#include <spsph/kernels/PairKernelCache.hpp>
 #include <spsph/kernels/PositionUpdate.hpp>
+#include <spsph/kernels/StagePairCache.hpp>
 #include <spsph/kernels/StressParticleDensity.hpp>
 #include <spsph/kernels/StressParticleStage.hpp>
 #include <spsph/kernels/StressPointAdaptation.hpp>
@@ -530,7 +530,7 @@ class StressParticlePhase : public PhaseOutput<Dim, typename ExecSpace::memory_s
   TensorField<Dim, memory_space> node_cspm_, point_cspm_;  // empty without CSPM
   InterpolationWeights<memory_space> node_phi_, point_phi_;
   TransferPairCache<Dim, memory_space> node_pairs_, point_pairs_;
-  PairKernelCache<Dim, memory_space> node_node_pairs_;          // node -> node kernel data, for AV and continuity
+  StagePairCache<ExecSpace, Dim> node_node_pairs_;              // node -> node kernel data, for AV and continuity
   ParticleVolumes<memory_space> point_volumes_, node_volumes_;  // of the stage's masses and densities
   DummyWalls<Dim, memory_space> walls_;
   NeighbourList<memory_space> repulsion_pairs_;                 // node -> repulsive boundary particles
