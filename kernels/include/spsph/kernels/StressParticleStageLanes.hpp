@@ -7,7 +7,7 @@
 // node's boundary terms, body force and store, again the scalar loop's code.
 //
 // The viscosity was most of this loop's time: two divisions per pair in one dependency chain per
-// node (bench/README, "The viscosity of the Stress-Particle node loop in lanes"). Each lane does
+// node (bench/README, "The Stress-Particle node loop's viscosity in lanes"). Each lane does
 // accumulate_node_viscosity's operations in the same order on the same pairs (the sliced cache
 // keeps the pairs with grad W != 0 in list order; the scalar loop skips the others), selecting its
 // old sums where its node has no pair left, so the results are bitwise the scalar loop's
