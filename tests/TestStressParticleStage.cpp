@@ -138,7 +138,7 @@ class StressParticleStageTest : public ::testing::Test {
 
   static Setup make_setup(bool inside) {
     spsph::LatticeBlock<D> block;
-    block.count = {12, 12};
+    block.count = {11, 11};  // 121 nodes: the last pass of 8 (or 4) nodes has a single one
     block.spacing = dx;
     block.density = rho0;
     Setup s;
