@@ -7,6 +7,7 @@
 
 #include <spsph/core/Lattice.hpp>
 #include <spsph/core/SmoothingKernel.hpp>
+#include <spsph/core/materials/TaitHydrostaticDensity.hpp>
 #include <spsph/core/materials/TaitWater.hpp>
 #include <spsph/kernels/NeighbourList.hpp>
 #include <spsph/kernels/PairKernelCache.hpp>
@@ -45,6 +46,47 @@ TEST(TaitWater, PressureSoundSpeedAndInverseFollowEquations849And850) {
   spsph::TaitWater bad = w;
   bad.sound_speed = 0;
   EXPECT_THROW(bad.validate(), std::invalid_argument);
+}
+
+// The series of TaitHydrostaticDensity against (1 + x)^(1/gamma) - 1 in long double (x86: 64-bit
+// mantissa) by expm1l / log1pl, across the series' range and the fallback beyond it, for several
+// exponents: within a few double roundings everywhere (a wrong coefficient a_k shows as |x|^(k-1)).
+TEST(TaitHydrostaticDensity, SeriesAndFallbackMatchLongDoubleToRounding) {
+  for (const Real gamma : {1.0, 1.4, 7.0, 7.5}) {
+    auto w = water_60();
+    w.exponent = gamma;
+    const auto hydrostatic = spsph::TaitHydrostaticDensity::of(w);
+    int checked = 0;
+    for (Real magnitude = 1e-10; magnitude < 0.6; magnitude *= 1.37)
+      for (const Real x : {magnitude, -magnitude}) {
+        const long double exact = std::expm1l(std::log1pl(static_cast<long double>(x)) / gamma);
+        const Real got = hydrostatic.relative_density_minus_one(x);
+        ASSERT_LE(std::abs(static_cast<long double>(got) - exact), 1e-15L * std::abs(exact))
+            << "gamma " << gamma << " x " << x;
+        ++checked;
+      }
+    EXPECT_GT(checked, 100);
+  }
+}
+
+// rho^H is the density that the hydrostatic pressure rho_w0 |g| dz of a column dz deep puts on top of
+// rho_w0 (Eq. (8.49) inverted by TaitWater::density_at), for b below a (x_ab = (0, dz), g = (0, -|g|)),
+// and the opposite sign for b above a; a gravity along the x-axis gives nothing for a vertical pair.
+TEST(TaitHydrostaticDensity, EqualsTheInvertedEquationOfStateOfAHydrostaticColumn) {
+  const auto w = water_60();
+  const auto hydrostatic = spsph::TaitHydrostaticDensity::of(w);
+  const Real g = 9.81, rho0 = w.reference_density;
+  // The references' pow(1 + x, 1/gamma) - 1 keeps x only to about 1e-16 absolute: rho_w0 1e-15.
+  const Real tolerance = 1e-15 * rho0;
+  for (const Real dz : {1e-3, 1e-2, 0.1, 1.0, 10.0}) {
+    const Real below = w.density_at(rho0 * g * dz) - rho0;  // b a depth dz below a, a at p = 0
+    EXPECT_NEAR(hydrostatic(-g * dz), below, tolerance + 1e-14 * below) << "dz " << dz;
+    const Real above = rho0 * (std::pow(1 - rho0 * g * dz / w.stiffness(), 1 / w.exponent) - 1);
+    EXPECT_NEAR(hydrostatic(g * dz), above, tolerance + 1e-14 * std::abs(above)) << "dz " << dz;
+    EXPECT_GT(below, 0.0);
+    EXPECT_LT(above, 0.0);
+  }
+  EXPECT_EQ(hydrostatic(0.0), 0.0);
 }
 
 template <class B>
@@ -184,7 +226,8 @@ TYPED_TEST(WaterRatesTest, AccelerationAndDensityRateMatchBruteForce) {
   const std::size_t n = water.nodes.size();
   spsph::VectorField<D, MS> acc("acc", n);
   spsph::ScalarField<MS> drho("drho", n);
-  spsph::compute_water_rates(exec, list, pairs, water.particles(), walls, params, acc, drho);
+  spsph::WaterSourceRows<D, MS> sources;
+  spsph::compute_water_rates(exec, list, pairs, water.particles(), walls, params, sources, acc, drho);
   const auto x = spsph::test::to_host(water.nodes.position), u = spsph::test::to_host(water.nodes.velocity);
   const auto xd = spsph::test::to_host(dummy.nodes.position);
   const auto m = to_vector(water.nodes.mass), rho = to_vector(water.nodes.density), p = to_vector(water.pressure),
@@ -276,7 +319,9 @@ TYPED_TEST(WaterRatesTest, CompressionRaisesTheDensityAndPressureForcesConserveM
   params.av_alpha = 0.5, params.sound_speed = 60, params.smoothing_length = 1.2 * dx;
   spsph::VectorField<D, MS> acc("acc", water.nodes.size());
   spsph::ScalarField<MS> drho("drho", water.nodes.size());
-  spsph::compute_water_rates(exec, list, pairs, water.particles(), spsph::WaterWallSources<D, MS>{}, params, acc, drho);
+  spsph::WaterSourceRows<D, MS> sources;
+  spsph::compute_water_rates(exec, list, pairs, water.particles(), spsph::WaterWallSources<D, MS>{}, params, sources,
+                             acc, drho);
   const auto acc_h = spsph::test::to_host(acc);
   const auto drho_h = spsph::test::to_host(drho);
   const auto m = to_vector(water.nodes.mass), rho = to_vector(water.nodes.density);

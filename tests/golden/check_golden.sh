@@ -16,7 +16,13 @@
 # instead of the cell grid's order; Stress-Particle runs only): the 17 cohesive, elastic and water
 # runs stay within 1e-9 of the largest value per dataset (`spsph compare --rtol 1e-9`); the 9
 # non-cohesive (c = 0) Stress-Particle runs move more, as round-off decides which points yield (after
-# 300 steps up to 1.3e-6 relative in stress, 7e-2 in plastic strain). OMP_NUM_THREADS stays pinned.
+# 300 steps up to 1.3e-6 relative in stress, 7e-2 in plastic strain). Re-recorded for the water's
+# density diffusion, whose hydrostatic correction became a series instead of pow(1 + x, 1/gamma) - 1
+# (core/materials/TaitHydrostaticDensity.hpp; more accurate, the pow cancelled): the 4 runs with
+# diffusion moved by round-off (`spsph compare` against the old build: water pressure 3.7e-10 of its
+# largest value, water velocity 3e-10; in the three debris flows the c = 0 soil then amplifies it as
+# above, stress up to 1.8e-5, plastic strain 2.4e-2; submerged_soil_coarse within 2.1e-12), the 28
+# others stayed bitwise. OMP_NUM_THREADS stays pinned.
 #
 #   check_golden.sh SPSPH WORK_DIR [ID]            check all runs (or one)
 #   check_golden.sh --record SPSPH WORK_DIR [ID]   (re)write the digests: only for an intended change

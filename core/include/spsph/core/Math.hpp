@@ -13,6 +13,8 @@ KOKKOS_INLINE_FUNCTION double sqrt(double x) { return ::sqrt(x); }
 KOKKOS_INLINE_FUNCTION double floor(double x) { return ::floor(x); }
 KOKKOS_INLINE_FUNCTION double abs(double x) { return ::fabs(x); }
 KOKKOS_INLINE_FUNCTION double pow(double x, double y) { return ::pow(x, y); }
+KOKKOS_INLINE_FUNCTION double expm1(double x) { return ::expm1(x); }
+KOKKOS_INLINE_FUNCTION double log1p(double x) { return ::log1p(x); }
 
 template <class T>
 KOKKOS_INLINE_FUNCTION constexpr T square(T x) {

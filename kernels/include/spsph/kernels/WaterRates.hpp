@@ -24,7 +24,8 @@
 // hydrostatic correction of Fourtakas et al. (2019), which removes WCSPH's odd-even pressure noise:
 //   D_a = delta h c0 sum_b V_b 2 (rho_b - rho_a - rho^H_ba) (x_b - x_a) . grad_a W_ab / r_ab^2,
 //   rho^H_ba = rho_w0 ((1 - rho_w0 g . x_ab / B)^(1/gamma) - 1)
-// the density difference hydrostatics puts between b and a, so that a still pool is not diffused.
+// the density difference hydrostatics puts between b and a, so that a still pool is not diffused
+// (evaluated as a series, without pow's cancellation: core/materials/TaitHydrostaticDensity.hpp).
 // Water pairs only (the dummies carry their own density). delta = 0 (the thesis) switches it off.
 //
 // Dummy nodes B (fixed, u_B = 0) carry their own density, evolved by the continuity equation over
@@ -36,9 +37,11 @@
 // Every loop gathers over its target's pairs: deterministic for any thread count.
 
 #include <spsph/core/Types.hpp>
+#include <spsph/core/materials/TaitHydrostaticDensity.hpp>
 #include <spsph/core/materials/TaitWater.hpp>
 #include <spsph/kernels/MomentumRate.hpp>
 #include <spsph/kernels/NeighbourList.hpp>
+#include <spsph/kernels/PairGradients.hpp>
 #include <spsph/kernels/PairKernelCache.hpp>
 
 namespace spsph {
@@ -52,6 +55,44 @@ struct WaterParticles {
   ScalarField<MemorySpace> pressure;        // p_w = EOS(rho_w)
   ScalarField<MemorySpace> water_fraction;  // phi_w (1 without soil)
 };
+
+/// The water nodes' per-node source terms, one row each (48 bytes in 2D), packed once per stage by
+/// pack_water_sources: the pair loop then reads one row per neighbour instead of six fields, and
+/// divides only by pair quantities. The values are those the pair loop computed per pair before,
+/// bit for bit.
+template <int Dim, class MemorySpace>
+struct WaterSourceRows {
+  static constexpr int kDensity = Dim;           ///< rho_b (intrinsic)
+  static constexpr int kMass = Dim + 1;          ///< m_b / phi_w,b
+  static constexpr int kVolume = Dim + 2;        ///< V_b = m_b / (phi_w,b rho_b)
+  static constexpr int kPressureTerm = Dim + 3;  ///< p_b / rho_b^2
+  static constexpr int kColumns = Dim + 4;       ///< columns 0 .. Dim-1: u_b
+  Kokkos::View<Real* [kColumns], Kokkos::LayoutRight, MemorySpace> rows;
+};
+
+/// Fills `sources` (resized to the nodes' count where needed) from the stage state of `water`.
+template <class ExecSpace, int Dim, class MemorySpace>
+void pack_water_sources(const ExecSpace& exec, const WaterParticles<Dim, MemorySpace>& water,
+                        WaterSourceRows<Dim, MemorySpace>& sources) {
+  using Rows = WaterSourceRows<Dim, MemorySpace>;
+  const std::size_t n = water.density.extent(0);
+  if (sources.rows.extent(0) != n) sources.rows = decltype(sources.rows)("spsph::water_source_rows", n);
+  const auto rows = sources.rows;
+  const auto velocity = water.velocity;
+  const auto mass = water.mass;
+  const auto density = water.density;
+  const auto pressure = water.pressure;
+  const auto fraction = water.water_fraction;
+  Kokkos::parallel_for(
+      "spsph::pack_water_sources", Kokkos::RangePolicy<ExecSpace>(exec, 0, n), KOKKOS_LAMBDA(const int b) {
+        const Real rho = density(b), mass_b = mass(b) / fraction(b);
+        for (int d = 0; d < Dim; ++d) rows(b, d) = velocity(b, d);
+        rows(b, Rows::kDensity) = rho;
+        rows(b, Rows::kMass) = mass_b;
+        rows(b, Rows::kVolume) = mass_b / rho;
+        rows(b, Rows::kPressureTerm) = pressure(b) / (rho * rho);
+      });
+}
 
 /// The dummy nodes seen from the water: the water -> dummy pairs and the dummies' own density and
 /// pressure. Inactive without walls.
@@ -75,9 +116,11 @@ struct WaterMomentumParameters {
 };
 
 /// The density-diffusion term of pair (a, b) (Fourtakas-corrected delta-SPH, see above): its
-/// contribution to drho_a/dt. `volume_b` = m_b / rho_b^(w), x_ab = x_a - x_b, `dw` = grad_a W_ab.
+/// contribution to drho_a/dt. `hydrostatic` = TaitHydrostaticDensity::of(params.water) (once per
+/// loop), `volume_b` = m_b / rho_b^(w), x_ab = x_a - x_b, `dw` = grad_a W_ab.
 template <int Dim>
-KOKKOS_INLINE_FUNCTION Real density_diffusion_pair(const WaterMomentumParameters<Dim>& params, Real rho_a, Real rho_b,
+KOKKOS_INLINE_FUNCTION Real density_diffusion_pair(const WaterMomentumParameters<Dim>& params,
+                                                   const TaitHydrostaticDensity& hydrostatic, Real rho_a, Real rho_b,
                                                    Real volume_b, const Real* xab, const Real* dw) {
   Real x_dot_dw = 0, r2 = 0, g_dot_x = 0;
   for (int d = 0; d < Dim; ++d) {
@@ -85,12 +128,9 @@ KOKKOS_INLINE_FUNCTION Real density_diffusion_pair(const WaterMomentumParameters
     r2 += xab[d] * xab[d];
     g_dot_x += params.body_force[d] * xab[d];
   }
-  const TaitWater& w = params.water;
-  const Real rho0 = w.reference_density;
-  const Real hydrostatic = rho0 * (math::pow(1 - rho0 * g_dot_x / w.stiffness(), 1 / w.exponent) - 1);
   const Real h = params.smoothing_length;
-  return params.density_diffusion * h * w.sound_speed * volume_b * 2 * (rho_b - rho_a - hydrostatic) * (-x_dot_dw) /
-         (r2 + Real(0.01) * h * h);
+  return params.density_diffusion * h * params.water.sound_speed * volume_b * 2 *
+         (rho_b - rho_a - hydrostatic(g_dot_x)) * (-x_dot_dw) / (r2 + Real(0.01) * h * h);
 }
 
 /// p = EOS(rho) for every particle of `density`.
@@ -103,11 +143,13 @@ void compute_water_pressure(const ExecSpace& exec, const TaitWater& water, const
 }
 
 /// One pair's terms for water node a: the continuity sum and the momentum (pressure + AV).
-/// `volume_b` = m_b / rho_b^(w), `mass_b` = m_b / phi_w,b; u_ab = u_a - u_b.
+/// `pressure_term_a` = p_a / rho_a^2, `pressure_term_b` = p_b / rho_b^2, `volume_b` = m_b / rho_b^(w),
+/// `mass_b` = m_b / phi_w,b; u_ab = u_a - u_b.
 template <int Dim>
-KOKKOS_INLINE_FUNCTION void accumulate_water_pair(const WaterMomentumParameters<Dim>& params, Real rho_a, Real p_a,
-                                                  Real rho_b, Real p_b, Real volume_b, Real mass_b, const Vec<Dim>& uab,
-                                                  const Real* xab, const Real* dw, Real& divergence, Real (&acc)[Dim]) {
+KOKKOS_INLINE_FUNCTION void accumulate_water_pair(const WaterMomentumParameters<Dim>& params, Real rho_a,
+                                                  Real pressure_term_a, Real rho_b, Real pressure_term_b, Real volume_b,
+                                                  Real mass_b, const Vec<Dim>& uab, const Real* xab, const Real* dw,
+                                                  Real& divergence, Real (&acc)[Dim]) {
   Real u_dot_dw = 0, u_dot_x = 0, r2 = 0;
   for (int d = 0; d < Dim; ++d) {
     u_dot_dw += uab[d] * dw[d];
@@ -115,7 +157,7 @@ KOKKOS_INLINE_FUNCTION void accumulate_water_pair(const WaterMomentumParameters<
     r2 += xab[d] * xab[d];
   }
   divergence += volume_b * u_dot_dw;  // sum_b V_b (u_a - u_b) . grad W = -(div u)_a
-  Real factor = p_a / (rho_a * rho_a) + p_b / (rho_b * rho_b);
+  Real factor = pressure_term_a + pressure_term_b;
   if (params.av_alpha > 0 || params.av_beta > 0)
     factor += artificial_viscosity(u_dot_x, r2, params.smoothing_length, params.sound_speed, rho_a, rho_b,
                                    params.av_alpha, params.av_beta);
@@ -123,43 +165,48 @@ KOKKOS_INLINE_FUNCTION void accumulate_water_pair(const WaterMomentumParameters<
 }
 
 /// Acceleration and density rate of every water node, Eqs. (8.38), (8.48): water pairs from
-/// `list` (with `pairs` its kernel data), dummy pairs from `walls`.
+/// `list` (with `pairs` its kernel data), dummy pairs from `walls`. `sources` is scratch space for
+/// pack_water_sources (kept by the caller between stages so that it is allocated once).
 template <class ExecSpace, int Dim, class MemorySpace>
 void compute_water_rates(const ExecSpace& exec, const NeighbourList<MemorySpace>& list,
                          const PairKernelCache<Dim, MemorySpace>& pairs, const WaterParticles<Dim, MemorySpace>& water,
                          const WaterWallSources<Dim, MemorySpace>& walls, const WaterMomentumParameters<Dim>& params,
+                         WaterSourceRows<Dim, MemorySpace>& sources,
                          const nondeduced_t<VectorField<Dim, MemorySpace>>& acceleration,
                          const nondeduced_t<ScalarField<MemorySpace>>& density_rate) {
-  const auto velocity = water.velocity;
-  const auto mass = water.mass;
-  const auto density = water.density;
-  const auto pressure = water.pressure;
-  const auto fraction = water.water_fraction;
+  using Rows = WaterSourceRows<Dim, MemorySpace>;
+  pack_water_sources(exec, water, sources);
+  const auto rows = sources.rows;
+  const auto hydrostatic = TaitHydrostaticDensity::of(params.water);
+  const CachedPairGradients<Dim, MemorySpace> water_pairs{pairs}, wall_pairs{walls.pairs};
   Kokkos::parallel_for(
       "spsph::water_rates", Kokkos::RangePolicy<ExecSpace>(exec, 0, list.num_targets()), KOKKOS_LAMBDA(const int a) {
-        const Real rho_a = density(a), p_a = pressure(a);
+        const Real rho_a = rows(a, Rows::kDensity), pressure_term_a = rows(a, Rows::kPressureTerm);
         Real acc[Dim] = {};
         Real divergence = 0, diffusion = 0;
+        int b;
+        Vec<Dim> xab, dw;
+        Real r2;
+        // Entries with grad W = 0 (b = a, the Verlet skin) are skipped: all their terms are zeros.
         for (int k = list.begin(a); k < list.end(a); ++k) {
-          const int b = list.neighbour(k);
-          if (b == a) continue;  // grad W(0) = 0
+          if (!water_pairs.load(list, a, k, b, xab, r2, dw)) continue;
           Vec<Dim> uab;
-          for (int d = 0; d < Dim; ++d) uab[d] = velocity(a, d) - velocity(b, d);
-          const Real mass_b = mass(b) / fraction(b), volume_b = mass_b / density(b);
-          accumulate_water_pair<Dim>(params, rho_a, p_a, density(b), pressure(b), volume_b, mass_b, uab,
-                                     &pairs.xij(k, 0), &pairs.grad_w(k, 0), divergence, acc);
+          for (int d = 0; d < Dim; ++d) uab[d] = rows(a, d) - rows(b, d);
+          const Real rho_b = rows(b, Rows::kDensity), volume_b = rows(b, Rows::kVolume);
+          accumulate_water_pair<Dim>(params, rho_a, pressure_term_a, rho_b, rows(b, Rows::kPressureTerm), volume_b,
+                                     rows(b, Rows::kMass), uab, xab.data(), dw.data(), divergence, acc);
           if (params.density_diffusion > 0)
             diffusion +=
-                density_diffusion_pair<Dim>(params, rho_a, density(b), volume_b, &pairs.xij(k, 0), &pairs.grad_w(k, 0));
+                density_diffusion_pair<Dim>(params, hydrostatic, rho_a, rho_b, volume_b, xab.data(), dw.data());
         }
         if (walls.active)
           for (int k = walls.list.begin(a); k < walls.list.end(a); ++k) {
-            const int b = walls.list.neighbour(k);
+            if (!wall_pairs.load(walls.list, a, k, b, xab, r2, dw)) continue;
             Vec<Dim> uab;
-            for (int d = 0; d < Dim; ++d) uab[d] = velocity(a, d);  // u_B = 0
+            for (int d = 0; d < Dim; ++d) uab[d] = rows(a, d);  // u_B = 0
             const Real m_b = walls.mass(b), rho_b = walls.density(b);
-            accumulate_water_pair<Dim>(params, rho_a, p_a, rho_b, walls.pressure(b), m_b / rho_b, m_b, uab,
-                                       &walls.pairs.xij(k, 0), &walls.pairs.grad_w(k, 0), divergence, acc);
+            accumulate_water_pair<Dim>(params, rho_a, pressure_term_a, rho_b, walls.pressure(b) / (rho_b * rho_b),
+                                       m_b / rho_b, m_b, uab, xab.data(), dw.data(), divergence, acc);
           }
         density_rate(a) = rho_a * divergence + diffusion;
         for (int d = 0; d < Dim; ++d) acceleration(a, d) = acc[d] + params.body_force[d];

@@ -148,8 +148,8 @@ class WaterPhase : public PhaseOutput<Dim, typename ExecSpace::memory_space> {
       compute_water_pressure(exec_, settings_.water, wall_sources_.density, wall_sources_.pressure);
       compute_dummy_density_rate(exec_, dummy_list_, dummy_pairs_, water, dummy_density_.stage, dummy_density_.rate);
     }
-    compute_water_rates(exec_, list_, pairs_, water, wall_sources_, momentum_parameters(t), velocity_.rate,
-                        density_.rate);
+    compute_water_rates(exec_, list_, pairs_, water, wall_sources_, momentum_parameters(t), source_rows_,
+                        velocity_.rate, density_.rate);
   }
 
   void advance_stage(const rk4::Stage& s, Real /*t*/) {
@@ -285,7 +285,8 @@ class WaterPhase : public PhaseOutput<Dim, typename ExecSpace::memory_space> {
   rk4::Field<Vector> velocity_;
   rk4::Field<Scalar> density_;
   Scalar pressure_, water_fraction_;
-  Stress stress_;  // -p_w I, for output
+  WaterSourceRows<Dim, memory_space> source_rows_;  // scratch of compute_water_rates
+  Stress stress_;                                   // -p_w I, for output
   Vector u_old_, displacement_, displacement_scratch_;
   ParticleVolumes<memory_space> xsph_volumes_;  // V = m / rho of the nodes, for XSPH
   // Walls
