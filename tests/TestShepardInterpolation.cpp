@@ -1,6 +1,7 @@
 // Shepard-normalised SPH interpolation (Eqs. (4.125)-(4.126)): constants everywhere and linear
 // fields in the interior of a lattice are reproduced to round-off; near the boundary a linear
-// field is not (which shows the test can tell).
+// field is not (which shows the test can tell). The form with W cached per pair gives bitwise the
+// values of the form that evaluates W.
 
 #include "TestCommon.hpp"
 
@@ -82,6 +83,19 @@ class ShepardInterpolationTest : public ::testing::Test {
     spsph::shepard_interpolate(Exec(), list, t, n.position, n.mass, n.density, kernel, f, out);
     const auto oh = spsph::test::to_host(out);
     const auto th = spsph::test::to_host(t);
+    {  // the form with W cached per pair (update_pair_kernel_values): bitwise the same values
+      Kokkos::View<Real*, MS> w;
+      spsph::update_pair_kernel_values(Exec(), list, t, n.position, kernel, w);
+      spsph::MultiField<MS> cached("cached", t.extent(0), ncomp);
+      Kokkos::deep_copy(cached, -1.0);
+      spsph::shepard_interpolate(Exec(), list, w, n.mass, n.density, f, cached);
+      const auto ch = spsph::test::to_host(cached);
+      for (std::size_t i = 0; i < ch.extent(0); ++i)
+        for (int c = 0; c < ncomp; ++c) ASSERT_EQ(ch(i, c), oh(i, c)) << "target " << i << " component " << c;
+      Kokkos::View<Real*, MS> short_values("short", list.num_pairs() > 0 ? list.num_pairs() - 1 : 0);
+      EXPECT_THROW(spsph::shepard_interpolate(Exec(), list, short_values, n.mass, n.density, f, cached),
+                   std::invalid_argument);
+    }
     const Real lo = -0.3, hi = -0.3 + (nodes_per_axis() - 1) * dx, reach = kernel.support_radius();
     *boundary_error = 0;
     int interior = 0;

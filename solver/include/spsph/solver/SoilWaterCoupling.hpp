@@ -11,8 +11,9 @@
 //   add_rates      p_w onto the soil nodes by CSPM (8.41) and its gradient on the soil (8.42);
 //                  the drag R (8.51)-(8.55) on both, with the other phase's velocity by CSPM
 // Once per step (after_move): the soil -> soil, soil -> water and water -> soil pair lists at the
-// new positions. They are rebuilt every step and the coupling keeps nothing else between steps,
-// so a checkpoint needs nothing from it.
+// new positions, and W of the cross lists' pairs (positions do not change within a step). They are
+// rebuilt every step and the coupling keeps nothing else between steps, so a checkpoint needs
+// nothing from it.
 
 #include <spsph/core/Types.hpp>
 #include <spsph/kernels/CellGrid.hpp>
@@ -55,6 +56,9 @@ class SoilWaterCoupling {
     update_pair_kernel_cache(exec_, soil_soil_, s.position, s.position, kernel_, soil_soil_pairs_);
     update_neighbour_list(exec_, soil_water_, s.position, water_grid, radius, SelfPairs::Include);
     update_neighbour_list(exec_, water_soil_, w.position, soil_grid, radius, SelfPairs::Include);
+    // W of the cross pairs: every interpolation of the step's stages reads them.
+    update_pair_kernel_values(exec_, soil_water_, s.position, w.position, kernel_, soil_water_w_);
+    update_pair_kernel_values(exec_, water_soil_, w.position, s.position, kernel_, water_soil_w_);
     if (settings_.pore_pressure_cspm) {
       if (soil_correction_.extent(0) != s.position.extent(0))
         soil_correction_ = TensorField<Dim, memory_space>("coupling.soil_cspm", s.position.extent(0));
@@ -90,7 +94,7 @@ class SoilWaterCoupling {
     Kokkos::parallel_for(
         "spsph::soil_solid_fraction", Kokkos::RangePolicy<ExecSpace>(exec_, 0, rho_s.extent(0)),
         KOKKOS_LAMBDA(const int i) { phi_s(i, 0) = rho_s(i) / grain; });
-    shepard_interpolate(exec_, water_soil_, w.position, s.position, s.mass, s.density, kernel_, phi_s, water_fraction_);
+    shepard_interpolate(exec_, water_soil_, water_soil_w_, s.mass, s.density, phi_s, water_fraction_);
     const auto phi_alpha = water_fraction_;
     const auto phi_w = water.water_fraction();
     Kokkos::parallel_for(
@@ -114,15 +118,13 @@ class SoilWaterCoupling {
           p_multi(a, 0) = p_water(a);
         });
     // Eq. (8.41), then the erratum-fixed (8.42) on the soil
-    shepard_interpolate(exec_, soil_water_, s.position, w.position, w.mass, partial, kernel_, p_multi, soil_pressure_);
+    shepard_interpolate(exec_, soil_water_, soil_water_w_, w.mass, partial, p_multi, soil_pressure_);
     add_pore_pressure_gradient(exec_, soil_soil_, soil_soil_pairs_, s.mass, s.density, column(soil_fraction_),
                                column(soil_pressure_), soil_correction_, s.acceleration);
     if (settings_.drag.law == DragLaw::None || t < settings_.drag_start_time) return;
     // Eq. (8.55): each phase's velocity at the other's nodes; then (8.53)-(8.54)
-    shepard_interpolate(exec_, soil_water_, s.position, w.position, w.mass, partial, kernel_, w.velocity,
-                        soil_water_velocity_);
-    shepard_interpolate(exec_, water_soil_, w.position, s.position, s.mass, s.density, kernel_, s.velocity,
-                        water_soil_velocity_);
+    shepard_interpolate(exec_, soil_water_, soil_water_w_, w.mass, partial, w.velocity, soil_water_velocity_);
+    shepard_interpolate(exec_, water_soil_, water_soil_w_, s.mass, s.density, s.velocity, water_soil_velocity_);
     add_drag(exec_, settings_.drag, true, s.velocity, as_vector(soil_water_velocity_), column(soil_fraction_),
              s.density, s.acceleration);
     add_drag(exec_, settings_.drag, false, w.velocity, as_vector(water_soil_velocity_), column(water_fraction_),
@@ -143,6 +145,7 @@ class SoilWaterCoupling {
   Kernel kernel_;
   SoilWaterSettings settings_;
   NeighbourList<memory_space> soil_soil_, soil_water_, water_soil_;
+  Kokkos::View<Real*, memory_space> soil_water_w_, water_soil_w_;  // W of the cross lists' pairs
   PairKernelCache<Dim, memory_space> soil_soil_pairs_;
   TensorField<Dim, memory_space> soil_correction_;  // empty unless pore_pressure_cspm
   // Above it the plain gradient is used: 4 is a corner (a quarter support) with margin.
