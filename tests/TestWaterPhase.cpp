@@ -48,6 +48,28 @@ TEST(TaitWater, PressureSoundSpeedAndInverseFollowEquations849And850) {
   EXPECT_THROW(bad.validate(), std::invalid_argument);
 }
 
+// p_w / B = (rho_w / rho_w0)^gamma - 1 against long double (x86: 64-bit mantissa): by squaring for
+// integer exponents, within a few roundings of the value itself (pow's 1 - 1 cancellation is gone);
+// pow for the others, within its cancellation (gamma x 1e-16 absolute, the rounded ratio).
+TEST(TaitWater, PressureFactorMatchesLongDoubleWithoutCancellation) {
+  for (const Real gamma : {1.0, 2.0, 3.0, 7.0, 8.0, 7.5, 1.4}) {
+    auto w = water_60();
+    w.exponent = gamma;
+    const bool integer = gamma == std::floor(gamma);
+    for (Real delta = 1e-9; delta < 0.05; delta *= 1.9)
+      for (const Real sign : {1.0, -1.0}) {
+        const Real rho = w.reference_density + sign * delta * w.reference_density;
+        const long double delta_exact = (static_cast<long double>(rho) - w.reference_density) / w.reference_density;
+        const long double exact = std::expm1l(gamma * std::log1pl(delta_exact));
+        const Real got = w.density_ratio_power_minus_one(rho);
+        const long double tolerance = integer ? 1e-15L * std::abs(exact) : 1e-15L * gamma;
+        ASSERT_LE(std::abs(static_cast<long double>(got) - exact), tolerance) << "gamma " << gamma << " rho " << rho;
+        ASSERT_EQ(w.pressure(rho), w.stiffness() * got);
+      }
+  }
+  EXPECT_EQ(water_60().density_ratio_power_minus_one(1000), 0.0);
+}
+
 // The series of TaitHydrostaticDensity against (1 + x)^(1/gamma) - 1 in long double (x86: 64-bit
 // mantissa) by expm1l / log1pl, across the series' range and the fallback beyond it, for several
 // exponents: within a few double roundings everywhere (a wrong coefficient a_k shows as |x|^(k-1)).

@@ -22,7 +22,11 @@
 # diffusion moved by round-off (`spsph compare` against the old build: water pressure 3.7e-10 of its
 # largest value, water velocity 3e-10; in the three debris flows the c = 0 soil then amplifies it as
 # above, stress up to 1.8e-5, plastic strain 2.4e-2; submerged_soil_coarse within 2.1e-12), the 28
-# others stayed bitwise. OMP_NUM_THREADS stays pinned.
+# others stayed bitwise. Re-recorded when Tait's p_w = B ((rho/rho_w0)^gamma - 1) took the integer
+# gamma by squaring in rho/rho_w0 - 1 (TaitWater.hpp; no pow, no cancellation): the 5 water runs
+# moved by round-off against the build before (water_column_coarse: pressure 1.3e-13, velocity
+# 3.7e-14 of their largest values; submerged_soil_coarse 2.1e-12; the debris flows as above), the
+# 27 others bitwise. OMP_NUM_THREADS stays pinned.
 #
 #   check_golden.sh SPSPH WORK_DIR [ID]            check all runs (or one)
 #   check_golden.sh --record SPSPH WORK_DIR [ID]   (re)write the digests: only for an intended change

@@ -38,7 +38,24 @@ struct TaitWater {
 
   /// p_w(rho_w), Eq. (8.49) [Pa].
   KOKKOS_INLINE_FUNCTION Real pressure(Real density) const {
-    return stiffness() * (math::pow(density / reference_density, exponent) - 1);
+    return stiffness() * density_ratio_power_minus_one(density);
+  }
+
+  /// (rho_w / rho_w0)^gamma - 1. For an integer gamma (7, the usual; up to 64) by squaring in
+  /// delta = (rho_w - rho_w0) / rho_w0 with (1 + a)(1 + b) - 1 = a + b + ab: no pow (per node and
+  /// stage, 1800 calls per 200 steps of the debris flow), and no cancellation: pow(rho_w / rho_w0,
+  /// gamma) - 1 keeps delta only to 1e-16 absolute, which for |delta| ~ 1e-3 is 1e-13 of p_w.
+  /// Other exponents: pow.
+  KOKKOS_INLINE_FUNCTION Real density_ratio_power_minus_one(Real density) const {
+    if (!(exponent == math::floor(exponent) && exponent <= 64))
+      return math::pow(density / reference_density, exponent) - 1;
+    const Real delta = (density - reference_density) / reference_density;  // the difference is exact near rho_w0
+    Real result = 0, power = delta;                                        // (1 + delta)^0 - 1, (1 + delta)^(2^i) - 1
+    for (int remaining = static_cast<int>(exponent); remaining > 0; remaining >>= 1) {
+      if (remaining & 1) result = result + power + result * power;
+      if (remaining > 1) power = 2 * power + power * power;
+    }
+    return result;
   }
 
   /// The local sound speed c(rho_w), Eq. (8.50) [m/s].
