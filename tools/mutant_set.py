@@ -120,9 +120,17 @@ MUTANTS = [
     {
         "id": 'tait_exponent',
         "file": 'core/include/spsph/core/materials/TaitWater.hpp',
-        "old": '    return stiffness() * (math::pow(density / reference_density, exponent) - 1);',
-        "new": '    return stiffness() * (math::pow(density / reference_density, exponent - 1) - 1);',
+        "old": '    for (int remaining = static_cast<int>(exponent); remaining > 0; remaining >>= 1) {',
+        "new": '    for (int remaining = static_cast<int>(exponent) - 1; remaining > 0; remaining >>= 1) {',
         "breaks": 'Tait pressure with the exponent gamma - 1 (Eq. (8.49)); B and c still with gamma',
+    },
+    {
+        "id": 'hydrostatic_series_coefficient',
+        "file": 'core/include/spsph/core/materials/TaitHydrostaticDensity.hpp',
+        "old": '      a *= (h.alpha - (k + 1)) / (k + 2);',
+        "new": '      a *= (h.alpha - k) / (k + 2);',
+        "breaks": ("the binomial series of the density diffusion's hydrostatic correction (Fourtakas et al. 2019): "
+                   "a_k = a_(k-1) (alpha - k + 2) / k instead of (alpha - k + 1) / k"),
     },
     {
         "id": 'continuity_density_sign',
