@@ -62,11 +62,15 @@ struct WaterParticles {
 /// bit for bit.
 template <int Dim, class MemorySpace>
 struct WaterSourceRows {
-  static constexpr int kDensity = Dim;           ///< rho_b (intrinsic)
-  static constexpr int kMass = Dim + 1;          ///< m_b / phi_w,b
-  static constexpr int kVolume = Dim + 2;        ///< V_b = m_b / (phi_w,b rho_b)
-  static constexpr int kPressureTerm = Dim + 3;  ///< p_b / rho_b^2
-  static constexpr int kColumns = Dim + 4;       ///< columns 0 .. Dim-1: u_b
+  // Columns 0 .. Dim-1: u_b. An enum, not static members: a View's operator() takes its indices by
+  // reference, which would odr-use a static member in device code.
+  enum : int {
+    kDensity = Dim,           ///< rho_b (intrinsic)
+    kMass = Dim + 1,          ///< m_b / phi_w,b
+    kVolume = Dim + 2,        ///< V_b = m_b / (phi_w,b rho_b)
+    kPressureTerm = Dim + 3,  ///< p_b / rho_b^2
+    kColumns = Dim + 4
+  };
   Kokkos::View<Real* [kColumns], Kokkos::LayoutRight, MemorySpace> rows;
 };
 
