@@ -52,10 +52,10 @@ TEST(TaitWater, PressureSoundSpeedAndInverseFollowEquations849And850) {
 // integer exponents, within a few roundings of the value itself (pow's 1 - 1 cancellation is gone);
 // pow for the others, within its cancellation (gamma x 1e-16 absolute, the rounded ratio).
 TEST(TaitWater, PressureFactorMatchesLongDoubleWithoutCancellation) {
-  for (const Real gamma : {1.0, 2.0, 3.0, 7.0, 8.0, 7.5, 1.4}) {
+  for (const Real gamma : {1.0, 2.0, 3.0, 7.0, 8.0, 64.0, 65.0, 7.5, 1.4}) {
     auto w = water_60();
     w.exponent = gamma;
-    const bool integer = gamma == std::floor(gamma);
+    const bool integer = gamma == std::floor(gamma) && gamma <= 64;  // 65: pow
     for (Real delta = 1e-9; delta < 0.05; delta *= 1.9)
       for (const Real sign : {1.0, -1.0}) {
         const Real rho = w.reference_density + sign * delta * w.reference_density;
@@ -71,15 +71,22 @@ TEST(TaitWater, PressureFactorMatchesLongDoubleWithoutCancellation) {
 }
 
 // The series of TaitHydrostaticDensity against (1 + x)^(1/gamma) - 1 in long double (x86: 64-bit
-// mantissa) by expm1l / log1pl, across the series' range and the fallback beyond it, for several
-// exponents: within a few double roundings everywhere (a wrong coefficient a_k shows as |x|^(k-1)).
+// mantissa) by expm1l / log1pl, across the series' range and the fallback beyond it (and at both
+// limits), for several exponents: within a few double roundings everywhere. A wrong coefficient
+// a_2 .. a_7 shows (as |x|^(k-1) near the limits); a_8 is below rounding wherever it is used, by
+// design.
 TEST(TaitHydrostaticDensity, SeriesAndFallbackMatchLongDoubleToRounding) {
   for (const Real gamma : {1.0, 1.4, 7.0, 7.5}) {
     auto w = water_60();
     w.exponent = gamma;
     const auto hydrostatic = spsph::TaitHydrostaticDensity::of(w);
     int checked = 0;
-    for (Real magnitude = 1e-10; magnitude < 0.6; magnitude *= 1.37)
+    std::vector<Real> magnitudes;
+    for (Real magnitude = 1e-10; magnitude < 0.6; magnitude *= 1.37) magnitudes.push_back(magnitude);
+    for (const Real limit :
+         {spsph::TaitHydrostaticDensity::kShortSeriesLimit, spsph::TaitHydrostaticDensity::kSeriesLimit})
+      for (const Real f : {0.999, 1.0, 1.001}) magnitudes.push_back(f * limit);
+    for (const Real magnitude : magnitudes)
       for (const Real x : {magnitude, -magnitude}) {
         const long double exact = std::expm1l(std::log1pl(static_cast<long double>(x)) / gamma);
         const Real got = hydrostatic.relative_density_minus_one(x);

@@ -41,13 +41,13 @@ struct TaitWater {
     return stiffness() * density_ratio_power_minus_one(density);
   }
 
-  /// (rho_w / rho_w0)^gamma - 1. For an integer gamma (7, the usual; up to 64) by squaring in
+  /// (rho_w / rho_w0)^gamma - 1. For an integer gamma (7, the usual; 1 to 64) by squaring in
   /// delta = (rho_w - rho_w0) / rho_w0 with (1 + a)(1 + b) - 1 = a + b + ab: no pow (per node and
   /// stage, 1800 calls per 200 steps of the debris flow), and no cancellation: pow(rho_w / rho_w0,
   /// gamma) - 1 keeps delta only to 1e-16 absolute, which for |delta| ~ 1e-3 is 1e-13 of p_w.
   /// Other exponents: pow.
   KOKKOS_INLINE_FUNCTION Real density_ratio_power_minus_one(Real density) const {
-    if (!(exponent == math::floor(exponent) && exponent <= 64))
+    if (!(exponent >= 1 && exponent <= 64 && exponent == math::floor(exponent)))
       return math::pow(density / reference_density, exponent) - 1;
     const Real delta = (density - reference_density) / reference_density;  // the difference is exact near rho_w0
     Real result = 0, power = delta;                                        // (1 + delta)^0 - 1, (1 + delta)^(2^i) - 1
